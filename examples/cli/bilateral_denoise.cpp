@@ -1,0 +1,289 @@
+// bilateral_denoise: denoise a triangle mesh file by bilateral normal filtering.
+// Exit codes: 0 success, 1 bad input or failed run, 2 usage error.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <CGAL/Mesh_denoising/denoise_mesh.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+namespace MD = CGAL::Mesh_denoising;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+namespace {
+
+struct Options
+{
+  std::string input, output;
+  MD::Scheme scheme = MD::Scheme::local;
+  double sigma_s = MD::internal::default_sigma_s;
+  std::optional<double> sigma_c;
+  long normal_iterations = MD::internal::default_normal_iterations;
+  long vertex_iterations = MD::internal::default_vertex_iterations;
+  double lambda = MD::internal::default_lambda;
+  MD::Face_neighborhood neighborhood = MD::internal::default_neighborhood;
+  bool recompute_weights = false;
+};
+
+void print_help(std::ostream& os)
+{
+  const Options d;
+  os << "Usage: bilateral_denoise INPUT OUTPUT [options]\n"
+        "Denoise a triangle mesh by bilateral normal filtering (Zheng et al. 2011).\n"
+        "Formats by extension: .off .obj .ply .stl. Polygons are triangulated first.\n"
+        "\nOptions (default in brackets):\n"
+        "  --scheme local|global     normal filter: iterative (Scheme I) or one global solve\n"
+        "                            (Scheme II) [local]\n"
+        "  --sigma-s S               range width on normal differences, > 0 [" << d.sigma_s << "]\n"
+        "  --sigma-c C               spatial width, in mesh units, > 0\n"
+        "                            [mean centroid distance of edge-adjacent faces]\n"
+        "  --normal-iterations K     normal iterations of the local scheme [" << d.normal_iterations << "]\n"
+        "  --vertex-iterations T     vertex update iterations [" << d.vertex_iterations << "]\n"
+        "  --lambda L                data weight of the global scheme, in (0, 1] [" << d.lambda << "]\n"
+        "  --neighborhood vertex|edge  faces sharing a vertex or an edge [vertex]\n"
+        "  --recompute-weights       recompute the range weights every iteration [off]\n"
+        "  -h, --help                show this help\n"
+        "\nExit status: 0 success, 1 bad input or failed run, 2 usage error.\n"
+        "The output is written to a temporary file and renamed, so a failed run writes nothing.\n";
+}
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+double parse_double(const std::string& flag, const std::string& s)
+{
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if(s.empty() || *end != '\0')
+    throw Usage_error(flag + " expects a number, got '" + s + "'");
+  return v;
+}
+
+long parse_long(const std::string& flag, const std::string& s)
+{
+  char* end = nullptr;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if(s.empty() || *end != '\0')
+    throw Usage_error(flag + " expects a whole number, got '" + s + "'");
+  return v;
+}
+
+auto parameters_of(const Options& o, double sigma_c)
+{
+  return MD::parameters::sigma_s(o.sigma_s)
+    .sigma_c(sigma_c)
+    .face_neighborhood(o.neighborhood)
+    .number_of_iterations(o.normal_iterations)
+    .number_of_vertex_iterations(o.vertex_iterations)
+    .recompute_weights(o.recompute_weights)
+    .lambda(o.lambda);
+}
+
+// Returns nullopt when --help was asked for.
+std::optional<Options> parse(int argc, char** argv)
+{
+  Options o;
+  std::vector<std::string> positional;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc)
+        throw Usage_error(a + " needs a value");
+      return argv[++i];
+    };
+    if(a == "-h" || a == "--help")
+      return std::nullopt;
+    else if(a == "--scheme")
+    {
+      const std::string v = value();
+      if(v == "local") o.scheme = MD::Scheme::local;
+      else if(v == "global") o.scheme = MD::Scheme::global;
+      else throw Usage_error("--scheme expects local or global, got '" + v + "'");
+    }
+    else if(a == "--sigma-s") o.sigma_s = parse_double(a, value());
+    else if(a == "--sigma-c") o.sigma_c = parse_double(a, value());
+    else if(a == "--normal-iterations") o.normal_iterations = parse_long(a, value());
+    else if(a == "--vertex-iterations") o.vertex_iterations = parse_long(a, value());
+    else if(a == "--lambda") o.lambda = parse_double(a, value());
+    else if(a == "--neighborhood")
+    {
+      const std::string v = value();
+      if(v == "vertex") o.neighborhood = MD::Face_neighborhood::vertex;
+      else if(v == "edge") o.neighborhood = MD::Face_neighborhood::edge;
+      else throw Usage_error("--neighborhood expects vertex or edge, got '" + v + "'");
+    }
+    else if(a == "--recompute-weights") o.recompute_weights = true;
+    else if(a.size() > 1 && a[0] == '-')
+      throw Usage_error("unknown option " + a);
+    else
+      positional.push_back(a);
+  }
+  if(positional.size() != 2)
+    throw Usage_error("expected INPUT and OUTPUT, got " + std::to_string(positional.size()) +
+                      " file name(s)");
+  o.input = positional[0];
+  o.output = positional[1];
+  try
+  {
+    MD::internal::read_settings(parameters_of(o, o.sigma_c.value_or(1.0)));
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw Usage_error(e.what());
+  }
+  return o;
+}
+
+bool supported_extension(const fs::path& p)
+{
+  std::string e = p.extension().string();
+  for(char& c : e)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".off" || e == ".obj" || e == ".ply" || e == ".stl";
+}
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t)
+{
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+int run(const Options& o)
+{
+  const fs::path in(o.input), out(o.output);
+  if(!supported_extension(in))
+    throw std::invalid_argument("unsupported input format '" + in.extension().string() +
+                                "' (use .off, .obj, .ply or .stl)");
+  if(!supported_extension(out))
+    throw std::invalid_argument("unsupported output format '" + out.extension().string() +
+                                "' (use .off, .obj, .ply or .stl)");
+  std::error_code ec;
+  if(!fs::exists(in, ec))
+    throw std::invalid_argument("cannot open " + o.input + ": no such file");
+  if(fs::exists(out, ec) && fs::equivalent(in, out, ec))
+    throw std::invalid_argument("OUTPUT is the same file as INPUT; choose another path");
+
+  auto t = Clock::now();
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(o.input, mesh, CGAL::parameters::verbose(false)) ||
+     num_faces(mesh) == 0)
+    throw std::invalid_argument("cannot read a polygon mesh from " + o.input);
+  const double t_read = seconds_since(t);
+  std::cout << "input      " << o.input << ": " << num_vertices(mesh) << " vertices, "
+            << num_faces(mesh) << " faces (" << std::fixed << std::setprecision(3) << t_read
+            << " s)\n";
+  if(!CGAL::is_triangle_mesh(mesh))
+  {
+    const std::size_t before = num_faces(mesh);
+    if(!CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
+      throw std::invalid_argument("cannot triangulate the polygons of " + o.input);
+    std::cout << "note       triangulated the polygons: " << before << " -> " << num_faces(mesh)
+              << " faces\n";
+  }
+
+  t = Clock::now();
+  const double sigma_c = o.sigma_c ? *o.sigma_c : MD::automatic_sigma_c(mesh);
+  const double t_sigma = seconds_since(t);
+  const bool local = o.scheme == MD::Scheme::local;
+  std::cout << std::defaultfloat << std::setprecision(6)
+            << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)") << "\n"
+            << "parameters sigma_s=" << o.sigma_s << " sigma_c=" << sigma_c
+            << (o.sigma_c ? "" : " (automatic)")
+            << " neighborhood=" << (o.neighborhood == MD::Face_neighborhood::vertex ? "vertex" : "edge");
+  if(local)
+    std::cout << " normal_iterations=" << o.normal_iterations
+              << " recompute_weights=" << (o.recompute_weights ? "yes" : "no");
+  else
+    std::cout << " lambda=" << o.lambda;
+  std::cout << " vertex_iterations=" << o.vertex_iterations << "\n";
+
+  // no two faces share an edge: the spatial term is irrelevant, any width will do
+  const auto common = parameters_of(o, sigma_c > 0 ? sigma_c : 1.0);
+
+  auto normals = mesh.add_property_map<Mesh::Face_index, Kernel::Vector_3>("f:filtered_normal").first;
+  t = Clock::now();
+  if(local)
+    MD::filter_face_normals_local(mesh, normals, common);
+  else
+    MD::filter_face_normals_global(mesh, normals, common);
+  const double t_normals = seconds_since(t);
+
+  t = Clock::now();
+  MD::update_vertex_positions(mesh, normals, common);
+  const double t_vertices = seconds_since(t);
+  mesh.remove_property_map(normals);
+
+  // Write next to the output and rename, so that a failed write leaves no partial file.
+  t = Clock::now();
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  const fs::path tmp = dir / ("." + out.stem().string() + ".tmp" + std::to_string(::getpid()) +
+                              out.extension().string());
+  const bool written = CGAL::IO::write_polygon_mesh(tmp.string(), mesh,
+                                                    CGAL::parameters::stream_precision(17));
+  if(!written)
+  {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + o.output);
+  }
+  fs::rename(tmp, out, ec);
+  if(ec)
+  {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + o.output);
+  }
+  const double t_write = seconds_since(t);
+
+  std::cout << std::fixed << std::setprecision(3)
+            << "time       read " << t_read << " s, sigma_c " << t_sigma << " s, normal filter "
+            << t_normals << " s, vertex update " << t_vertices << " s, write " << t_write
+            << " s\n"
+            << "output     " << o.output << "\n";
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::optional<Options> o;
+  try
+  {
+    o = parse(argc, argv);
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "bilateral_denoise: " << e.what() << "\nTry 'bilateral_denoise --help'.\n";
+    return 2;
+  }
+  if(!o)
+  {
+    print_help(std::cout);
+    return 0;
+  }
+  try
+  {
+    return run(*o);
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "bilateral_denoise: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_MESH_DENOISING_DENOISE_MESH_H
+#define CGAL_MESH_DENOISING_DENOISE_MESH_H
+
+#include <CGAL/Mesh_denoising/filter_face_normals.h>
+#include <CGAL/Mesh_denoising/update_vertex_positions.h>
+
+namespace CGAL {
+namespace Mesh_denoising {
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Denoises `tm` by bilateral normal filtering (Zheng et al. 2011): filters the face normals with
+  the local scheme (`filter_face_normals_local()`) or the global scheme
+  (`filter_face_normals_global()`), then moves the vertices to fit them
+  (`update_vertex_positions()`). The connectivity does not change; open-boundary vertices and
+  constrained vertices do not move.
+
+  \tparam TriangleMesh a model of `FaceListGraph` whose vertex point map is writable
+  \param tm the triangle mesh, denoised in place
+  \param np optional named parameters, in any order: all those of `filter_face_normals_local()`,
+         `filter_face_normals_global()` and `update_vertex_positions()`, and:
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{scheme}
+      \cgalParamDescription{which normal filter to run}
+      \cgalParamType{`CGAL::Mesh_denoising::Scheme`}
+      \cgalParamDefault{`Scheme::local`}
+    \cgalParamNEnd
+    \cgalParamNBegin{face_normal_map}
+      \cgalParamDescription{if given, receives the filtered face normals}
+      \cgalParamType{a model of `WritablePropertyMap` from `face_descriptor` to a vector type}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{progress in [0, 1] over both stages; returning `false` cancels, and
+                            `tm` is then left unchanged}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \returns `false` if the callback cancelled the call, `true` otherwise.
+  \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
+  \throws as the functions it calls; `tm` is unchanged then.
+*/
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+{
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+
+  const internal::Settings s = internal::read_settings(np);
+  const internal::Problem p = internal::read_problem(tm, s, np, true);
+  const double normal_share = s.scheme == Scheme::local ? 0.5 : 0.0;
+
+  std::vector<internal::Vec3> normals;
+  if(s.scheme == Scheme::local)
+  {
+    if(!internal::filter_normals_local(p.field, s.sigma_s, p.sigma_c, s.normal_iterations,
+                                       s.recompute_weights, normals,
+                                       internal::Progress{&p.callback, 0.0, normal_share}))
+      return false;
+  }
+  else
+  {
+    auto solver = internal::choose_solver(np);
+    internal::filter_normals_global(p.field, s.sigma_s, p.sigma_c, s.lambda, solver, normals);
+  }
+
+  std::vector<internal::Vec3> x = p.mesh.points;
+  if(!internal::update_vertices(p.mesh, normals, s.vertex_iterations, x,
+                                internal::Progress{&p.callback, normal_share, 1.0 - normal_share}))
+    return false;
+
+  internal::write_points(tm, x, np);
+  if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::face_normal_t>::value)
+    internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
+                                 get_parameter(np, CGAL::internal_np::face_normal));
+  return true;
+}
+
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_DENOISE_MESH_H

@@ -1,0 +1,233 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Bilateral filtering of face normals: the local scheme (Scheme I) and the global scheme
+// (Scheme II) of Zheng, Fu, Au and Tai, "Bilateral Normal Filtering for Mesh Denoising",
+// IEEE TVCG 17(10), 2011.
+
+#ifndef CGAL_MESH_DENOISING_FILTER_FACE_NORMALS_H
+#define CGAL_MESH_DENOISING_FILTER_FACE_NORMALS_H
+
+#include <CGAL/Mesh_denoising/parameters.h>
+#include <CGAL/Mesh_denoising/internal/setup.h>
+
+#if defined(CGAL_EIGEN3_ENABLED)
+#include <CGAL/Mesh_denoising/Eigen_conjugate_gradient_traits.h>
+#endif
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+// The `sparse_linear_solver` of `np`, or the default one.
+template <typename NamedParameters>
+auto choose_solver(const NamedParameters& np)
+{
+#if defined(CGAL_EIGEN3_ENABLED)
+  using Default_solver = Eigen_conjugate_gradient_traits;
+#else
+  using Default_solver = void;
+#endif
+  using Solver = typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::sparse_linear_solver_t, NamedParameters, Default_solver>::type;
+  static_assert(!std::is_same<Solver, void>::value,
+                "the global scheme needs Eigen (CGAL_EIGEN3_ENABLED) or a sparse_linear_solver");
+  return CGAL::parameters::choose_parameter<Solver>(
+    CGAL::parameters::get_parameter(np, CGAL::internal_np::sparse_linear_solver));
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Returns the spatial scale \f$ \sigma_c \f$ that the filters use when none is given: the mean
+  distance between the centroids of the pairs of faces that share an edge (Zheng et al., Sec. 3).
+  Returns 0 if no two faces share an edge.
+
+  \tparam TriangleMesh a model of `FaceListGraph`
+  \param tm the mesh. \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`,
+  as for `filter_face_normals_local()`.
+  \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
+*/
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+double automatic_sigma_c(const TriangleMesh& tm,
+                         const NamedParameters& np = parameters::default_values())
+{
+  internal::Problem p = internal::read_problem(tm, internal::Settings(), np, false);
+  std::vector<internal::Vec3> normals, centroids;
+  internal::compute_face_normals_and_centroids(p.mesh, p.mesh.points, normals, centroids, nullptr);
+  return internal::mean_edge_adjacent_centroid_distance(p.mesh, centroids);
+}
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Filters the face normals of `tm` with the local, iterative scheme (Scheme I) of Zheng et al.:
+  `number_of_iterations` Jacobi iterations of Eq. 6,
+  \f$ n_i \leftarrow \mathrm{normalize}\big(\sum_{j \in N(i)} S_j\, W_c(\|c_i-c_j\|)\, W_s(\|n_i-n_j\|)\, n_j\big) \f$,
+  with Gaussian weights \f$ W_c \f$ of width \f$ \sigma_c \f$ and \f$ W_s \f$ of width \f$ \sigma_s \f$.
+  The mesh is not modified; call `update_vertex_positions()` to move the vertices.
+
+  A face whose weights sum to zero keeps its normal. A degenerate face (zero area) has the zero
+  vector as its input normal and takes the filtered normal of its neighbours, if it has any.
+
+  Cost: linear in the number of faces times the neighbourhood size, per iteration.
+
+  \tparam TriangleMesh a model of `FaceListGraph`
+  \tparam FaceNormalMap a model of `WritablePropertyMap` with
+          `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and a vector type
+          constructible from three `double`s (e.g. `Kernel::Vector_3`) as value type
+  \tparam NamedParameters a sequence of named parameters, built with the functions of
+          `CGAL::Mesh_denoising::parameters` (a plain `CGAL::parameters` pack is also accepted)
+
+  \param tm the triangle mesh
+  \param face_normals receives the filtered unit normal of every face
+  \param np optional named parameters, in any order:
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{sigma_s}
+      \cgalParamDescription{width \f$ \sigma_s \f$ of the range Gaussian on \f$ \|n_i - n_j\| \f$
+                            (Eq. 4): the main control. Larger values smooth more and keep fewer
+                            features. Typical range 0.2 to 0.6.}
+      \cgalParamType{`double`, positive}
+      \cgalParamDefault{0.3}
+    \cgalParamNEnd
+    \cgalParamNBegin{sigma_c}
+      \cgalParamDescription{width \f$ \sigma_c \f$ of the spatial Gaussian on the centroid distance
+                            (Eq. 5), in the units of the mesh}
+      \cgalParamType{`double`, positive}
+      \cgalParamDefault{`automatic_sigma_c(tm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{number_of_iterations}
+      \cgalParamDescription{number \f$ K \f$ of normal iterations}
+      \cgalParamType{an integer from 0 to 100000}
+      \cgalParamDefault{5}
+    \cgalParamNEnd
+    \cgalParamNBegin{face_neighborhood}
+      \cgalParamDescription{the neighbourhood \f$ N(i) \f$: faces sharing an edge
+                            (`Face_neighborhood::edge`, \f$ N_I \f$) or a vertex
+                            (`Face_neighborhood::vertex`, \f$ N_{II} \f$) with \f$ f_i \f$}
+      \cgalParamType{`CGAL::Mesh_denoising::Face_neighborhood`}
+      \cgalParamDefault{`Face_neighborhood::vertex`}
+    \cgalParamNEnd
+    \cgalParamNBegin{recompute_weights}
+      \cgalParamDescription{if `true`, the range weights are measured on the current normals at
+                            every iteration; if `false`, once on the input normals (the paper's
+                            choice). Recomputing preserves features better at high noise.}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false`}
+    \cgalParamNEnd
+    \cgalParamNBegin{face_area_map}
+      \cgalParamDescription{the sampling weights \f$ S_j \f$}
+      \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to a number}
+      \cgalParamDefault{the triangle areas of `tm`}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{the positions of the vertices}
+      \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to a point type}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_index_map}
+      \cgalParamDescription{an index map of the vertices, from 0 to `num_vertices(tm) - 1`}
+      \cgalParamDefault{an automatically indexed internal map}
+    \cgalParamNEnd
+    \cgalParamNBegin{face_index_map}
+      \cgalParamDescription{an index map of the faces, from 0 to `num_faces(tm) - 1`}
+      \cgalParamDefault{an automatically indexed internal map}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{called after each iteration with the progress in [0, 1]; returning
+                            `false` cancels the call, and `face_normals` is then left unchanged}
+      \cgalParamType{callable as `bool(double)`}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \returns `false` if the callback cancelled the call, `true` otherwise.
+  \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
+  \throws std::invalid_argument for a parameter out of range, a non-triangle face, or a
+          non-finite coordinate. Nothing is written then.
+*/
+template <typename TriangleMesh, typename FaceNormalMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normals,
+                               const NamedParameters& np = parameters::default_values())
+{
+  const internal::Settings s = internal::read_settings(np);
+  const internal::Problem p = internal::read_problem(tm, s, np, true);
+  std::vector<internal::Vec3> normals;
+  internal::Progress progress{&p.callback};
+  if(!internal::filter_normals_local(p.field, s.sigma_s, p.sigma_c, s.normal_iterations,
+                                     s.recompute_weights, normals, progress))
+    return false;
+  internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
+                               face_normals);
+  return true;
+}
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Filters the face normals of `tm` with the global, non-iterative scheme (Scheme II) of
+  Zheng et al.: the normals minimising \f$ (1-\lambda) E_s + \lambda E_d \f$ (Eq. 7-10), where
+  \f$ E_s = \sum_i A_i \|n'_i - \sum_j W_{ij} n'_j\|^2 \f$ with the row-normalised bilateral
+  weights \f$ W \f$, \f$ E_d = \sum_i A_i \|n'_i - n_i\|^2 \f$ and \f$ A_i = S_i / \bar S \f$.
+  That is one sparse symmetric positive definite system,
+  \f$ [(1-\lambda) M^T A M + \lambda A]\, N = \lambda A N^0 \f$ with \f$ M = I - W \f$, solved for
+  three right-hand sides; each row of the solution is then normalised. The mesh is not modified.
+
+  The weights are those of `filter_face_normals_local()`, measured on the input normals.
+
+  \tparam SparseLinearSolver (through `sparse_linear_solver`) a model of
+          `SparseLinearAlgebraWithFactorTraits_d`: `Matrix(n)` with `add_coef(i, j, v)`, `Vector(n)`
+          with `operator[]`, `factor(A, D)` and `linear_solver(B, X)`. Every coefficient of the
+          symmetric matrix is passed to `add_coef`, both above and below the diagonal, so a
+          symmetric matrix type may keep one triangle. `X` holds the input normals on entry to
+          `linear_solver`, so an iterative solver can start from them.
+
+  The other template parameters and all named parameters of `filter_face_normals_local()` apply,
+  except `number_of_iterations` and `recompute_weights`, which are ignored. In addition:
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{lambda}
+      \cgalParamDescription{the weight \f$ \lambda \f$ of the data term. Smaller values smooth
+                            more; the paper uses 0.0001 to 0.15.}
+      \cgalParamType{`double` in (0, 1]}
+      \cgalParamDefault{0.07}
+    \cgalParamNEnd
+    \cgalParamNBegin{sparse_linear_solver}
+      \cgalParamDescription{the solver of the symmetric positive definite system}
+      \cgalParamType{a model of `SparseLinearAlgebraWithFactorTraits_d`}
+      \cgalParamDefault{`CGAL::Mesh_denoising::Eigen_conjugate_gradient_traits()`, which needs
+                        Eigen (`CGAL_EIGEN3_ENABLED`)}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  The callback, if any, is called once, with 1, after the solve.
+
+  \returns `false` if the callback cancelled the call (`face_normals` is then unchanged).
+  \throws std::invalid_argument as `filter_face_normals_local()` does, and for \f$ \lambda \f$
+          outside (0, 1]; std::runtime_error if the solver fails. Nothing is written then.
+*/
+template <typename TriangleMesh, typename FaceNormalMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+bool filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_normals,
+                                const NamedParameters& np = parameters::default_values())
+{
+  const internal::Settings s = internal::read_settings(np);
+  const internal::Problem p = internal::read_problem(tm, s, np, true);
+  auto solver = internal::choose_solver(np);
+  std::vector<internal::Vec3> normals;
+  internal::filter_normals_global(p.field, s.sigma_s, p.sigma_c, s.lambda, solver, normals);
+  if(!internal::Progress{&p.callback}(1.0))
+    return false;
+  internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
+                               face_normals);
+  return true;
+}
+
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_FILTER_FACE_NORMALS_H

@@ -1,0 +1,264 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Kernels of bilateral normal filtering (Zheng, Fu, Au, Tai, TVCG 2011) on flat arrays.
+
+#ifndef CGAL_MESH_DENOISING_INTERNAL_BILATERAL_FILTER_IMPL_H
+#define CGAL_MESH_DENOISING_INTERNAL_BILATERAL_FILTER_IMPL_H
+
+#include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+// The input of a normal filter: the faces of the mesh with their neighbourhoods.
+struct Normal_field
+{
+  Csr neighbors;              // N_I or N_II
+  std::vector<Vec3> normals;  // input unit normals (zero for a degenerate face)
+  std::vector<Vec3> centroids;
+  std::vector<double> areas;  // sampling weights zeta_ij = S_j
+};
+
+// Progress reporting: the callback sees `offset + scale * fraction`; false from it cancels.
+struct Progress
+{
+  const std::function<bool(double)>* callback = nullptr;
+  double offset = 0, scale = 1;
+
+  bool operator()(double fraction) const
+  {
+    return callback == nullptr || !(*callback) || (*callback)(offset + scale * fraction);
+  }
+};
+
+// sigma_c when the caller gives none: the mean distance between the centroids of edge-adjacent
+// faces of the input mesh (Section 3). Zero if the mesh has no such pair.
+inline double mean_edge_adjacent_centroid_distance(const Flat_mesh& m,
+                                                   const std::vector<Vec3>& centroids)
+{
+  const Csr edge_neighbors = face_neighbors(m, false);
+  double sum = 0;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < edge_neighbors.rows(); ++i)
+    for(Index k = edge_neighbors.begin(i); k < edge_neighbors.end(i); ++k)
+    {
+      sum += std::sqrt(squared_length(centroids[i] - centroids[edge_neighbors.items[k]]));
+      ++count;
+    }
+  return count == 0 ? 0.0 : sum / double(count);
+}
+
+// The parts of omega_ij that do not change with the normals: S_j * W_c (Eq. 3 and 5).
+inline std::vector<double> spatial_weights(const Normal_field& field, double sigma_c)
+{
+  const Csr& nb = field.neighbors;
+  std::vector<double> w(nb.items.size());
+  const double inv = 1.0 / (2.0 * sigma_c * sigma_c);
+  for(std::size_t i = 0; i < nb.rows(); ++i)
+    for(Index k = nb.begin(i); k < nb.end(i); ++k)
+    {
+      const Index j = nb.items[k];
+      w[k] = field.areas[j] * std::exp(-squared_length(field.centroids[i] - field.centroids[j]) * inv);
+    }
+  return w;
+}
+
+// omega_ij = S_j * W_c * W_s, with the range term W_s of Eq. 4 measured on `normals`.
+inline void bilateral_weights(const Csr& nb, const std::vector<double>& spatial,
+                              const std::vector<Vec3>& normals, double sigma_s,
+                              std::vector<double>& w)
+{
+  w.resize(spatial.size());
+  const double inv = 1.0 / (2.0 * sigma_s * sigma_s);
+  for(std::size_t i = 0; i < nb.rows(); ++i)
+    for(Index k = nb.begin(i); k < nb.end(i); ++k)
+      w[k] = spatial[k] * std::exp(-squared_length(normals[i] - normals[nb.items[k]]) * inv);
+}
+
+// Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j). A face whose weights
+// sum to zero keeps its normal. Returns false if cancelled.
+inline bool filter_normals_local(const Normal_field& field, double sigma_s, double sigma_c,
+                                 unsigned iterations, bool recompute_weights,
+                                 std::vector<Vec3>& out, const Progress& progress)
+{
+  const Csr& nb = field.neighbors;
+  const std::vector<double> spatial = spatial_weights(field, sigma_c);
+  std::vector<double> w;
+  bilateral_weights(nb, spatial, field.normals, sigma_s, w);
+
+  out = field.normals;
+  std::vector<Vec3> next(out.size());
+  for(unsigned it = 0; it < iterations; ++it)
+  {
+    if(recompute_weights && it > 0)
+      bilateral_weights(nb, spatial, out, sigma_s, w);
+    for(std::size_t i = 0; i < nb.rows(); ++i)
+    {
+      Vec3 sum;
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+        sum += w[k] * out[nb.items[k]];
+      next[i] = normalize(sum) ? sum : out[i];
+    }
+    out.swap(next);
+    if(!progress(double(it + 1) / double(iterations)))
+      return false;
+  }
+  return true;
+}
+
+// Scheme II, Eq. 7-10: solve [(1 - lambda) M^T A M + lambda A] N = lambda A N0 with M = I - W,
+// W the row-normalised omega and A = diag(S_i / mean S), then normalise each row of N.
+// A face whose weights sum to zero has no smoothness equation. `Solver` models
+// CGAL's SparseLinearAlgebraWithFactorTraits_d. Throws std::runtime_error if the solver fails.
+template <typename Solver>
+void filter_normals_global(const Normal_field& field, double sigma_s, double sigma_c, double lambda,
+                           Solver& solver, std::vector<Vec3>& out)
+{
+  using NT = typename Solver::NT;
+  using Matrix = typename Solver::Matrix;
+  using Vector = typename Solver::Vector;
+
+  const Csr& nb = field.neighbors;
+  const std::size_t n = nb.rows();
+  std::vector<double> w;
+  bilateral_weights(nb, spatial_weights(field, sigma_c), field.normals, sigma_s, w);
+
+  // row-normalise W; rows without weight get no smoothness term
+  std::vector<char> has_row(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    double s = 0;
+    for(Index k = nb.begin(i); k < nb.end(i); ++k)
+      s += w[k];
+    if(s > 0)
+    {
+      has_row[i] = 1;
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+        w[k] /= s;
+    }
+  }
+
+  double mean_area = 0;
+  for(double a : field.areas)
+    mean_area += a;
+  mean_area /= double(n);
+  // A zero-area face keeps a tiny weight so that the system stays definite.
+  std::vector<double> A(n);
+  for(std::size_t i = 0; i < n; ++i)
+    A[i] = mean_area > 0 ? std::max(field.areas[i] / mean_area, 1e-12) : 1.0;
+
+  // Row j of M^T A M is sum over the rows i of M that hold column j, i.e. i = j or i in N(j)
+  // (N is symmetric), of A_i M_ij M_i. Accumulated densely over the touched columns.
+  Matrix P(static_cast<int>(n));
+  std::vector<double> acc(n, 0.0);
+  std::vector<char> touched(n, 0);
+  std::vector<Index> cols;
+  auto m_entry = [&](std::size_t i, std::size_t j) -> double { // M_ij for j in {i} u N(i)
+    if(i == j)
+      return 1.0;
+    for(Index k = nb.begin(i); k < nb.end(i); ++k)
+      if(nb.items[k] == j)
+        return -w[k];
+    return 0.0;
+  };
+  for(std::size_t j = 0; j < n; ++j)
+  {
+    cols.clear();
+    auto add = [&](Index col, double v) {
+      if(!touched[col]) { touched[col] = 1; cols.push_back(col); }
+      acc[col] += v;
+    };
+    auto row_contribution = [&](std::size_t i) {
+      if(!has_row[i])
+        return;
+      const double aij = (1.0 - lambda) * A[i] * m_entry(i, j);
+      add(static_cast<Index>(i), aij);
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+        add(nb.items[k], -aij * w[k]);
+    };
+    row_contribution(j);
+    for(Index k = nb.begin(j); k < nb.end(j); ++k)
+      row_contribution(nb.items[k]);
+    add(static_cast<Index>(j), lambda * A[j]);
+    for(Index col : cols)
+    {
+      P.add_coef(j, col, NT(acc[col]));
+      acc[col] = 0;
+      touched[col] = 0;
+    }
+  }
+
+  NT D;
+  if(!solver.factor(P, D))
+    throw std::runtime_error("Mesh_denoising: the sparse solver failed to factor the global system");
+
+  out.assign(n, Vec3{});
+  for(int c = 0; c < 3; ++c)
+  {
+    Vector B(static_cast<int>(n)), X(static_cast<int>(n));
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const Vec3& n0 = field.normals[i];
+      const double v = c == 0 ? n0.x : (c == 1 ? n0.y : n0.z);
+      B[i] = NT(lambda * A[i] * v);
+      X[i] = NT(v); // warm start for iterative solvers
+    }
+    if(!solver.linear_solver(B, X))
+      throw std::runtime_error("Mesh_denoising: the sparse solver failed on the global system");
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double v = CGAL::to_double(X[i] / D);
+      (c == 0 ? out[i].x : (c == 1 ? out[i].y : out[i].z)) = v;
+    }
+  }
+  for(std::size_t i = 0; i < n; ++i)
+    if(!normalize(out[i]))
+      out[i] = field.normals[i];
+}
+
+// Vertex updating of Sun et al. 2007 (Eq. 8 there): T Jacobi iterations of
+// x_v <- x_v + 1/|F(v)| sum_{j in F(v)} n_j (n_j . (c_j - x_v)), with the centroids c_j of the
+// current positions. Fixed vertices do not move. Returns false if cancelled.
+inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                            unsigned iterations, std::vector<Vec3>& x, const Progress& progress)
+{
+  const std::size_t nf = m.number_of_faces();
+  std::vector<Vec3> centroids(nf);
+  for(unsigned it = 0; it < iterations; ++it)
+  {
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const auto& t = m.faces[f];
+      centroids[f] = (1.0 / 3.0) * (x[t[0]] + x[t[1]] + x[t[2]]);
+    }
+    for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
+    {
+      const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
+      if(m.is_fixed[v] || b == e)
+        continue;
+      Vec3 d;
+      for(Index k = b; k < e; ++k)
+      {
+        const Index f = m.vertex_faces.items[k];
+        d += dot(normals[f], centroids[f] - x[v]) * normals[f];
+      }
+      x[v] += (1.0 / double(e - b)) * d;
+    }
+    if(!progress(double(it + 1) / double(iterations)))
+      return false;
+  }
+  return true;
+}
+
+} // namespace internal
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_INTERNAL_BILATERAL_FILTER_IMPL_H

@@ -1,0 +1,210 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Reads the named parameters and the mesh into the flat form the kernels use, and writes back.
+
+#ifndef CGAL_MESH_DENOISING_INTERNAL_SETUP_H
+#define CGAL_MESH_DENOISING_INTERNAL_SETUP_H
+
+#include <CGAL/Mesh_denoising/parameters.h>
+#include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
+#include <CGAL/Mesh_denoising/internal/bilateral_filter_impl.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+// Defaults, documented with the public functions and in the README.
+constexpr double default_sigma_s = 0.3;
+constexpr unsigned default_normal_iterations = 5;
+constexpr unsigned default_vertex_iterations = 10;
+constexpr double default_lambda = 0.07;
+constexpr Face_neighborhood default_neighborhood = Face_neighborhood::vertex;
+constexpr unsigned max_iterations = 100000;
+
+struct Settings
+{
+  double sigma_s = default_sigma_s;
+  double sigma_c = 0; // 0: automatic
+  double lambda = default_lambda;
+  Face_neighborhood neighborhood = default_neighborhood;
+  unsigned normal_iterations = default_normal_iterations;
+  unsigned vertex_iterations = default_vertex_iterations;
+  bool recompute_weights = false;
+  Scheme scheme = Scheme::local;
+};
+
+[[noreturn]] inline void bad_parameter(const std::string& name, const std::string& what, double value)
+{
+  std::ostringstream s;
+  s << "Mesh_denoising: " << name << " " << what << " (got " << value << ")";
+  throw std::invalid_argument(s.str());
+}
+
+template <typename T>
+unsigned checked_count(const T& value, const char* name)
+{
+  static_assert(std::is_arithmetic<T>::value, "an iteration count must be a number");
+  const double v = static_cast<double>(value);
+  if(!(v >= 0) || v > double(max_iterations) || v != std::floor(v))
+    bad_parameter(name, "must be a whole number from 0 to 100000", v);
+  return static_cast<unsigned>(value);
+}
+
+// Reads and validates this package's parameters. The checks run in every build type.
+template <typename NamedParameters>
+Settings read_settings(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Settings s;
+  s.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_s), default_sigma_s);
+  s.sigma_c = choose_parameter(get_parameter(np, internal_np::sigma_c), 0.0);
+  s.lambda = choose_parameter(get_parameter(np, internal_np::lambda), default_lambda);
+  s.neighborhood = choose_parameter(get_parameter(np, internal_np::face_neighborhood),
+                                    default_neighborhood);
+  s.normal_iterations = checked_count(
+    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                     default_normal_iterations),
+    "number_of_iterations");
+  s.vertex_iterations = checked_count(
+    choose_parameter(get_parameter(np, internal_np::number_of_vertex_iterations),
+                     default_vertex_iterations),
+    "number_of_vertex_iterations");
+  s.recompute_weights = choose_parameter(get_parameter(np, internal_np::recompute_weights), false);
+  s.scheme = choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local);
+
+  if(!(s.sigma_s > 0) || !std::isfinite(s.sigma_s))
+    bad_parameter("sigma_s", "must be positive and finite", s.sigma_s);
+  const bool sigma_c_given =
+    !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::sigma_c_t>::value;
+  if(sigma_c_given && (!(s.sigma_c > 0) || !std::isfinite(s.sigma_c)))
+    bad_parameter("sigma_c", "must be positive and finite", s.sigma_c);
+  if(!(s.lambda > 0 && s.lambda <= 1))
+    bad_parameter("lambda", "must be in (0, 1]", s.lambda);
+  return s;
+}
+
+template <typename Callback>
+std::function<bool(double)> to_function(const Callback& c)
+{
+  return std::function<bool(double)>(c);
+}
+inline std::function<bool(double)> to_function(const CGAL::internal_np::Param_not_found&)
+{
+  return {};
+}
+
+// Everything a kernel needs, read from the caller's mesh and maps.
+struct Problem
+{
+  Flat_mesh mesh;
+  Normal_field field;
+  double sigma_c = 0; // the value used: the caller's, or the automatic one
+  std::function<bool(double)> callback;
+};
+
+template <typename TriangleMesh, typename NamedParameters>
+Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParameters& np,
+                     bool need_field)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                                    CGAL::Static_boolean_property_map<vertex_descriptor, false>());
+
+  Problem p;
+  p.callback = to_function(get_parameter(np, CGAL::internal_np::callback));
+  p.mesh = make_flat_mesh(tm, vpm, vim, fim, vcm);
+  for(const Vec3& x : p.mesh.points)
+    if(!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+      throw std::invalid_argument("Mesh_denoising: a vertex has a NaN or infinite coordinate");
+  if(!need_field)
+    return p;
+
+  Normal_field& f = p.field;
+  compute_face_normals_and_centroids(p.mesh, p.mesh.points, f.normals, f.centroids, &f.areas);
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_area_t>::value)
+  {
+    const auto fam = get_parameter(np, internal_np::face_area);
+    for(auto fd : faces(tm))
+    {
+      const double a = CGAL::to_double(get(fam, fd));
+      if(!(a >= 0) || !std::isfinite(a))
+        bad_parameter("face_area_map", "must give finite, non-negative areas", a);
+      f.areas[get(fim, fd)] = a;
+    }
+  }
+  f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex);
+  p.sigma_c = s.sigma_c > 0 ? s.sigma_c : mean_edge_adjacent_centroid_distance(p.mesh, f.centroids);
+  if(!(p.sigma_c > 0))
+    p.sigma_c = 1; // no two faces share an edge: the spatial term is irrelevant
+  return p;
+}
+
+template <typename TriangleMesh, typename FaceIndexMap, typename FaceNormalMap>
+void write_face_normals(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Vec3>& normals,
+                        FaceNormalMap face_normals)
+{
+  using Vector = typename boost::property_traits<FaceNormalMap>::value_type;
+  for(auto f : faces(tm))
+  {
+    const Vec3& n = normals[get(fim, f)];
+    put(face_normals, f, Vector(n.x, n.y, n.z));
+  }
+}
+
+template <typename TriangleMesh, typename NamedParameters>
+void write_points(TriangleMesh& tm, const std::vector<Vec3>& x, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_property_map(CGAL::vertex_point, tm));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  using Point = typename boost::property_traits<std::remove_const_t<decltype(vpm)>>::value_type;
+  for(auto v : vertices(tm))
+  {
+    const Vec3& p = x[get(vim, v)];
+    put(vpm, v, Point(p.x, p.y, p.z));
+  }
+}
+
+template <typename TriangleMesh, typename FaceNormalMap, typename NamedParameters>
+void read_face_normals(const TriangleMesh& tm, FaceNormalMap face_normals,
+                       const NamedParameters& np, std::vector<Vec3>& normals)
+{
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  normals.resize(num_faces(tm));
+  for(auto f : faces(tm))
+  {
+    const auto& n = get(face_normals, f);
+    Vec3 v{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
+    if(!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+      throw std::invalid_argument("Mesh_denoising: a face normal is NaN or infinite");
+    normals[get(fim, f)] = v;
+  }
+}
+
+} // namespace internal
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_INTERNAL_SETUP_H

@@ -1,0 +1,113 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Named parameters of the Mesh_denoising package.
+
+#ifndef CGAL_MESH_DENOISING_PARAMETERS_H
+#define CGAL_MESH_DENOISING_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Mesh_denoising {
+
+/// \ingroup PkgMeshDenoisingRef
+/// The face neighbourhood \f$ N(i) \f$ over which the bilateral filter averages normals.
+enum class Face_neighborhood {
+  edge,   ///< \f$ N_I \f$: the faces that share an edge with \f$ f_i \f$.
+  vertex  ///< \f$ N_{II} \f$: the faces that share at least one vertex with \f$ f_i \f$.
+};
+
+/// \ingroup PkgMeshDenoisingRef
+/// The normal filtering scheme of Zheng et al. (2011).
+enum class Scheme {
+  local, ///< Scheme I: \f$ K \f$ explicit iterations of the bilateral filter (Eq. 6).
+  global ///< Scheme II: one sparse least-squares solve (Eq. 7-10).
+};
+
+namespace internal_np {
+// Tags of the parameters this package adds to CGAL's list. One enum per tag, as CGAL does.
+#define CGAL_MESH_DENOISING_PARAMETER_LIST(X)                                  \
+  X(sigma_s_t, sigma_s, sigma_s)                                               \
+  X(sigma_c_t, sigma_c, sigma_c)                                               \
+  X(lambda_t, lambda, lambda)                                                  \
+  X(face_neighborhood_t, face_neighborhood, face_neighborhood)                 \
+  X(number_of_vertex_iterations_t, number_of_vertex_iterations,                \
+    number_of_vertex_iterations)                                               \
+  X(recompute_weights_t, recompute_weights, recompute_weights)                 \
+  X(face_area_t, face_area, face_area_map)                                     \
+  X(scheme_t, scheme, scheme)
+
+#define CGAL_MESH_DENOISING_DECLARE_TAG(X, Y, Z) enum X { Y };
+CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_DECLARE_TAG)
+#undef CGAL_MESH_DENOISING_DECLARE_TAG
+} // namespace internal_np
+
+/// \ingroup PkgMeshDenoisingRef
+/// A named parameter pack that knows both CGAL's parameters and this package's, so that they can
+/// be chained in any order, e.g. `sigma_s(0.3).number_of_iterations(5).face_neighborhood(...)`.
+/// It derives from `CGAL::Named_function_parameters` and can be passed wherever CGAL expects one.
+/// Users do not name this type: they start a chain with a function of
+/// `CGAL::Mesh_denoising::parameters`.
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  using Cgal_parameters = CGAL::Named_function_parameters<T, Tag, Base>;
+  using self = Named_parameters<T, Tag, Base>;
+
+  Named_parameters() = default;
+  explicit Named_parameters(const T& v) : Cgal_parameters(v) {}
+  Named_parameters(const T& v, const Base& b) : Cgal_parameters(v, b) {}
+
+  // CGAL's own parameters, regenerated so that they return this type and the chain goes on.
+#define CGAL_add_named_parameter(X, Y, Z)                                      \
+  template <typename K>                                                        \
+  Named_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const          \
+  {                                                                            \
+    return Named_parameters<K, CGAL::internal_np::X, self>(k, *this);          \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define CGAL_MESH_DENOISING_MEMBER(X, Y, Z)                                    \
+  template <typename K>                                                        \
+  Named_parameters<K, internal_np::X, self> Z(const K& k) const                \
+  {                                                                            \
+    return Named_parameters<K, internal_np::X, self>(k, *this);                \
+  }
+  CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_MEMBER)
+#undef CGAL_MESH_DENOISING_MEMBER
+};
+
+/// Free functions that start a parameter chain: `CGAL::Mesh_denoising::parameters::sigma_s(0.3)`.
+/// Every CGAL parameter is available here as well.
+namespace parameters {
+
+using Default_named_parameters = Named_parameters<bool, CGAL::internal_np::all_default_t>;
+
+/// The empty pack.
+inline Default_named_parameters default_values() { return Default_named_parameters(); }
+
+#define CGAL_add_named_parameter(X, Y, Z)                                      \
+  template <typename K>                                                        \
+  Named_parameters<K, CGAL::internal_np::X> Z(const K& k)                      \
+  {                                                                            \
+    return Named_parameters<K, CGAL::internal_np::X>(k);                       \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define CGAL_MESH_DENOISING_FREE_FUNCTION(X, Y, Z)                             \
+  template <typename K>                                                        \
+  Named_parameters<K, internal_np::X> Z(const K& k)                            \
+  {                                                                            \
+    return Named_parameters<K, internal_np::X>(k);                             \
+  }
+CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_FREE_FUNCTION)
+#undef CGAL_MESH_DENOISING_FREE_FUNCTION
+
+} // namespace parameters
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_PARAMETERS_H

@@ -1,0 +1,85 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Vertex updating of Sun, Rosin, Martin and Langbein, "Fast and Effective Feature-Preserving Mesh
+// Denoising", IEEE TVCG 13(5), 2007: moves the vertices so that the faces fit given normals.
+
+#ifndef CGAL_MESH_DENOISING_UPDATE_VERTEX_POSITIONS_H
+#define CGAL_MESH_DENOISING_UPDATE_VERTEX_POSITIONS_H
+
+#include <CGAL/Mesh_denoising/parameters.h>
+#include <CGAL/Mesh_denoising/internal/setup.h>
+
+namespace CGAL {
+namespace Mesh_denoising {
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Moves the vertices of `tm` so that its faces fit the normal field `face_normals`, with
+  `number_of_vertex_iterations` Jacobi iterations of the update of Sun et al. (2007):
+  \f$ x_v \leftarrow x_v + \frac{1}{|F(v)|} \sum_{j \in F(v)} n_j \big(n_j \cdot (c_j - x_v)\big) \f$,
+  where \f$ F(v) \f$ are the faces around \f$ v \f$ and \f$ c_j \f$ their current centroids.
+  Vertices on an open boundary do not move, nor do the vertices that `vertex_is_constrained_map`
+  marks, nor isolated vertices. The connectivity does not change.
+
+  \tparam TriangleMesh a model of `FaceListGraph`
+  \tparam FaceNormalMap a model of `ReadablePropertyMap` from `face_descriptor` to a vector type
+          with `x()`, `y()` and `z()`; the normals should be of unit length
+  \param tm the triangle mesh, whose vertex positions are updated
+  \param face_normals the target normal of every face, e.g. from `filter_face_normals_local()`
+  \param np optional named parameters, in any order:
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{number_of_vertex_iterations}
+      \cgalParamDescription{the number \f$ T \f$ of vertex iterations}
+      \cgalParamType{an integer from 0 to 100000}
+      \cgalParamDefault{10}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_is_constrained_map}
+      \cgalParamDescription{vertices that must not move, in addition to the boundary vertices}
+      \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `bool`}
+      \cgalParamDefault{no vertex is constrained}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{the positions of the vertices, read and written}
+      \cgalParamType{a model of `ReadWritePropertyMap` from `vertex_descriptor` to a point type
+                     constructible from three `double`s}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_index_map, face_index_map}
+      \cgalParamDescription{index maps, as in `filter_face_normals_local()`}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{called after each iteration with the progress in [0, 1]; returning
+                            `false` cancels the call, and `tm` is then left unchanged}
+      \cgalParamType{callable as `bool(double)`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \returns `false` if the callback cancelled the call, `true` otherwise.
+  \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
+  \throws std::invalid_argument for a parameter out of range, a non-triangle face, or a
+          non-finite coordinate or normal. `tm` is unchanged then.
+*/
+template <typename TriangleMesh, typename FaceNormalMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+bool update_vertex_positions(TriangleMesh& tm, FaceNormalMap face_normals,
+                             const NamedParameters& np = parameters::default_values())
+{
+  const internal::Settings s = internal::read_settings(np);
+  internal::Problem p = internal::read_problem(tm, s, np, false);
+  std::vector<internal::Vec3> normals;
+  internal::read_face_normals(tm, face_normals, np, normals);
+  std::vector<internal::Vec3> x = p.mesh.points;
+  if(!internal::update_vertices(p.mesh, normals, s.vertex_iterations, x,
+                                internal::Progress{&p.callback}))
+    return false;
+  internal::write_points(tm, x, np);
+  return true;
+}
+
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_UPDATE_VERTEX_POSITIONS_H

@@ -1,0 +1,343 @@
+// Behaviour of the filters on Surface_mesh: accuracy against ground truth, invariants, boundaries,
+// constraints, cancellation and parameter validation.
+#include "check.h"
+
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <CGAL/Mesh_denoising/add_noise.h>
+#include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/metrics.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <string>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+namespace MD = CGAL::Mesh_denoising;
+namespace params = CGAL::Mesh_denoising::parameters;
+
+namespace {
+
+const std::string shipped = MESH_DENOISING_DATA_DIR;
+const std::string shared = MESH_DENOISING_SHARED_DATA_DIR;
+
+Mesh load(const std::string& path)
+{
+  Mesh m;
+  if(!CGAL::IO::read_polygon_mesh(path, m) || num_faces(m) == 0)
+  {
+    std::cerr << "cannot read " << path << std::endl;
+    std::exit(1);
+  }
+  return m;
+}
+
+bool all_finite(const Mesh& m)
+{
+  for(auto v : vertices(m))
+  {
+    const Point& p = m.point(v);
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      return false;
+  }
+  return true;
+}
+
+template <typename NormalMap>
+double max_unit_deviation(const Mesh& m, NormalMap normals)
+{
+  double worst = 0;
+  for(auto f : faces(m))
+  {
+    const double l = std::sqrt(normals[f].squared_length());
+    worst = std::isfinite(l) ? std::max(worst, std::abs(l - 1.0)) : 1e300;
+  }
+  return worst;
+}
+
+struct Errors
+{
+  double ev, angle;
+};
+
+Errors errors(const Mesh& m, const Mesh& truth)
+{
+  return {MD::vertex_error<Kernel>(m, truth) / MD::mean_edge_length(truth),
+          MD::normal_error<Kernel>(m, truth).mean_angle};
+}
+
+// Denoises `noisy` with `scheme` and checks that both errors drop below the given fractions.
+template <typename NP>
+void check_improves(const std::string& name, const Mesh& noisy, const Mesh& truth, const NP& np,
+                    MD::Scheme scheme, double ev_factor, double angle_factor)
+{
+  const Errors before = errors(noisy, truth);
+  Mesh m = noisy;
+  auto normals = m.add_property_map<Mesh::Face_index, Vector>("f:n").first;
+  CHECK(MD::denoise_mesh(m, np.scheme(scheme).face_normal_map(normals)));
+  const Errors after = errors(m, truth);
+  std::cout << std::setprecision(4) << "  " << name << " "
+            << (scheme == MD::Scheme::local ? "local " : "global") << ": E_v/mel " << before.ev
+            << " -> " << after.ev << ", mean angle " << before.angle << " -> " << after.angle
+            << " deg" << std::endl;
+  CHECK(all_finite(m));
+  CHECK(max_unit_deviation(m, normals) < 1e-12);
+  CHECK(after.ev < ev_factor * before.ev);
+  CHECK(after.angle < angle_factor * before.angle);
+}
+
+// With the defaults (the paper's fandisk settings, made for 0.1 mel noise) both schemes must
+// help; with settings for this noise level (0.3-0.4 mel) they must cut the errors by more than half.
+void check_noisy_pair(const std::string& name, const Mesh& noisy, const Mesh& truth)
+{
+  check_improves(name + " defaults", noisy, truth, params::default_values(), MD::Scheme::local, 0.9, 0.9);
+  check_improves(name + " defaults", noisy, truth, params::default_values(), MD::Scheme::global, 0.9, 0.9);
+  check_improves(name + " sigma_s=0.35 K=20 recomputed", noisy, truth,
+                 params::sigma_s(0.35).number_of_iterations(20).recompute_weights(true),
+                 MD::Scheme::local, 0.4, 0.4);
+  check_improves(name + " sigma_s=0.35 lambda=0.001", noisy, truth,
+                 params::sigma_s(0.35).lambda(0.001), MD::Scheme::global, 0.4, 0.4);
+}
+
+bool have_shared_data()
+{
+  if(std::filesystem::exists(shared + "/noisy/fandisk_gd-0.3.obj"))
+    return true;
+  std::cout << "  skipped: the shared data folder " << shared << " is not there" << std::endl;
+  return false;
+}
+
+} // namespace
+
+TEST_CASE(shipped_fandisk_improves)
+{
+  const Mesh truth = load(shipped + "/fandisk.off");
+  const Mesh noisy = load(shipped + "/fandisk_noisy.off");
+  check_noisy_pair("fandisk_noisy (shipped, 0.3 mel)", noisy, truth);
+  return 0;
+}
+
+TEST_CASE(public_pairs_improve)
+{
+  if(!have_shared_data())
+    return test::skipped;
+  for(const char* name : {"fandisk_gd-0.3", "block_gd-0.4"})
+  {
+    const std::string base = std::string(name).substr(0, std::string(name).find('_'));
+    const Mesh truth = load(shared + "/clean/" + base + ".obj");
+    const Mesh noisy = load(shared + "/noisy/" + std::string(name) + ".obj");
+    check_noisy_pair(name, noisy, truth);
+  }
+  return 0;
+}
+
+TEST_CASE(open_boundary_and_constrained_vertices_stay)
+{
+  Mesh m = load(shipped + "/cylinder.off");
+  CHECK(!CGAL::is_closed(m));
+  MD::add_gaussian_noise(m, 0.2, 7);
+  const Mesh before = m;
+  std::size_t boundary = 0;
+  for(auto v : vertices(m))
+    boundary += CGAL::is_border(v, m) ? 1 : 0;
+  CHECK(boundary > 0);
+
+  // constrain every 10th interior vertex
+  auto constrained = m.add_property_map<Mesh::Vertex_index, bool>("v:c", false).first;
+  std::size_t k = 0;
+  for(auto v : vertices(m))
+    if(!CGAL::is_border(v, m) && (k++ % 10 == 0))
+      constrained[v] = true;
+
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+  {
+    Mesh r = m;
+    auto c = r.property_map<Mesh::Vertex_index, bool>("v:c").first;
+    CHECK(MD::denoise_mesh(r, params::vertex_is_constrained_map(c).scheme(scheme)));
+    std::size_t moved_fixed = 0, moved_free = 0;
+    for(auto v : vertices(r))
+    {
+      const bool same = r.point(v) == before.point(v);
+      if(CGAL::is_border(v, r) || c[v])
+        moved_fixed += same ? 0 : 1;
+      else
+        moved_free += same ? 0 : 1;
+    }
+    CHECK(moved_fixed == 0);
+    CHECK(moved_free > num_vertices(r) / 2); // the filter did run
+    CHECK(all_finite(r));
+  }
+  return 0;
+}
+
+TEST_CASE(lambda_one_returns_input_normals)
+{
+  Mesh m = load(shipped + "/fandisk_noisy.off");
+  auto out = m.add_property_map<Mesh::Face_index, Vector>("f:out").first;
+  CHECK(MD::filter_face_normals_global(m, out, params::lambda(1.0)));
+  double worst = 0;
+  for(auto f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    Vector n = CGAL::normal(m.point(source(h, m)), m.point(target(h, m)),
+                            m.point(target(next(h, m), m)));
+    n = n / std::sqrt(n.squared_length());
+    worst = std::max(worst, std::sqrt((n - out[f]).squared_length()));
+  }
+  std::cout << "  max |n - n0| at lambda = 1: " << worst << std::endl;
+  CHECK(worst < 1e-9);
+  return 0;
+}
+
+TEST_CASE(zero_iterations_change_nothing)
+{
+  const Mesh m = load(shipped + "/fandisk_noisy.off");
+  Mesh r = m;
+  CHECK(MD::denoise_mesh(r, params::number_of_iterations(0).number_of_vertex_iterations(0)));
+  bool same = true;
+  for(auto v : vertices(m))
+    same = same && (m.point(v) == r.point(v));
+  CHECK(same);
+  return 0;
+}
+
+TEST_CASE(cancel_leaves_mesh_unchanged)
+{
+  const Mesh m = load(shipped + "/fandisk_noisy.off");
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+  {
+    for(double stop_at : {0.0, 0.6})
+    {
+      Mesh r = m;
+      int calls = 0;
+      double last = -1;
+      bool monotone = true;
+      auto cb = [&](double progress) {
+        ++calls;
+        monotone = monotone && progress >= last && progress <= 1.0;
+        last = progress;
+        return progress < stop_at; // cancels at the first call at or past stop_at
+      };
+      CHECK(!MD::denoise_mesh(r, params::callback(cb).scheme(scheme)));
+      CHECK(calls > 0);
+      CHECK(monotone);
+      bool same = true;
+      for(auto v : vertices(m))
+        same = same && (m.point(v) == r.point(v));
+      CHECK(same);
+    }
+    // a callback that never cancels reaches 1
+    Mesh r = m;
+    double last = 0;
+    CHECK(MD::denoise_mesh(r, params::scheme(scheme).callback([&](double p) { last = p; return true; })));
+    CHECK(last == 1.0);
+  }
+  return 0;
+}
+
+TEST_CASE(bad_parameters_are_rejected)
+{
+  Mesh m = load(shipped + "/fandisk_noisy.off");
+  const Mesh before = m;
+  auto normals = m.add_property_map<Mesh::Face_index, Vector>("f:n").first;
+  CHECK_THROWS(MD::denoise_mesh(m, params::sigma_s(0.0)), std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::sigma_s(-1.0)), std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::sigma_s(std::nan(""))), std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::sigma_c(0.0)), std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::lambda(0.0).scheme(MD::Scheme::global)), std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::lambda(1.5)), std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::number_of_iterations(-1)), std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::number_of_vertex_iterations(-3)), std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::number_of_iterations(1000000000)), std::invalid_argument);
+  CHECK_THROWS(MD::filter_face_normals_local(m, normals, params::sigma_s(-0.1)), std::invalid_argument);
+  CHECK_THROWS(MD::update_vertex_positions(m, normals, params::number_of_vertex_iterations(-1)),
+               std::invalid_argument);
+  bool same = true;
+  for(auto v : vertices(m))
+    same = same && (m.point(v) == before.point(v));
+  CHECK(same);
+
+  // a quad is not a triangle
+  Mesh quad;
+  const auto a = quad.add_vertex(Point(0, 0, 0)), b = quad.add_vertex(Point(1, 0, 0)),
+             c = quad.add_vertex(Point(1, 1, 0)), d = quad.add_vertex(Point(0, 1, 0));
+  quad.add_face(a, b, c, d);
+  CHECK_THROWS(MD::denoise_mesh(quad), std::invalid_argument);
+
+  // NaN coordinates
+  Mesh bad = load(shipped + "/fandisk_noisy.off");
+  bad.point(*vertices(bad).begin()) = Point(std::nan(""), 0, 0);
+  CHECK_THROWS(MD::denoise_mesh(bad), std::invalid_argument);
+  return 0;
+}
+
+TEST_CASE(noise_is_seeded)
+{
+  Mesh a = load(shipped + "/fandisk.off"), b = a, c = a;
+  const double mel = MD::mean_edge_length(a);
+  MD::add_gaussian_noise(a, 0.3, 2011);
+  MD::add_gaussian_noise(b, 0.3, 2011);
+  MD::add_gaussian_noise(c, 0.3, 2012);
+  const Mesh clean = load(shipped + "/fandisk.off");
+  bool ab = true, ac = true;
+  double sq = 0;
+  for(auto v : vertices(a))
+  {
+    ab = ab && a.point(v) == b.point(v);
+    ac = ac && a.point(v) == c.point(v);
+    sq += CGAL::squared_distance(a.point(v), clean.point(v));
+  }
+  const double rms = std::sqrt(sq / double(num_vertices(a))) / mel;
+  std::cout << "  rms displacement / mel at level 0.3: " << rms << std::endl;
+  CHECK(ab);
+  CHECK(!ac);
+  CHECK(std::abs(rms - 0.3) < 0.02);
+  // the shipped noisy mesh is this very draw, written with 17 digits
+  const Mesh shipped_noisy = load(shipped + "/fandisk_noisy.off");
+  bool same = num_vertices(shipped_noisy) == num_vertices(a);
+  for(auto v : vertices(a))
+    same = same && CGAL::squared_distance(a.point(v), shipped_noisy.point(v)) < 1e-24;
+  CHECK(same);
+  return 0;
+}
+
+TEST_CASE(metrics_on_hand_computed_cases)
+{
+  // a unit square of two triangles, and a copy shifted by d along its normal
+  auto square = [](double z) {
+    Mesh m;
+    const auto a = m.add_vertex(Point(0, 0, z)), b = m.add_vertex(Point(1, 0, z)),
+               c = m.add_vertex(Point(1, 1, z)), d = m.add_vertex(Point(0, 1, z));
+    m.add_face(a, b, c);
+    m.add_face(a, c, d);
+    return m;
+  };
+  const double d = 0.01;
+  const Mesh truth = square(0), shifted = square(d);
+  // every vertex is at distance d, so E_v = sqrt(sum_v A(v) d^2 / (3 sum S)) = d
+  CHECK(std::abs(MD::vertex_error<Kernel>(shifted, truth) - d) < 1e-12);
+  CHECK(MD::normal_error<Kernel>(shifted, truth).msae < 1e-20);
+
+  // tilt one triangle's vertex so that its normal turns by a known angle
+  Mesh tilted = truth;
+  const double theta = 0.1;
+  auto v = *std::next(vertices(tilted).begin(), 3); // d = (0, 1, 0), only in face (a, c, d)
+  tilted.point(v) = Point(0, 1 - (1 - std::cos(theta)), std::sin(theta));
+  // face (a, c, d) now spans (1,1,0) and (0, cos, sin): its normal is rotated by some angle phi
+  const Vector n = CGAL::normal(Point(0, 0, 0), Point(1, 1, 0), tilted.point(v));
+  const double phi = std::acos(n.z() / std::sqrt(n.squared_length()));
+  const MD::Normal_error e = MD::normal_error<Kernel>(tilted, truth);
+  CHECK(std::abs(e.msae - phi * phi / 2) < 1e-12);
+  CHECK(std::abs(e.mean_angle - phi / 2 * 180 / 3.14159265358979323846) < 1e-9);
+  CHECK(e.flipped == 0);
+  return 0;
+}
+
+int main(int argc, char** argv) { return test::main(argc, argv); }
