@@ -20,3 +20,85 @@ add_denoising_cases(test_denoising
   shipped_fandisk_improves public_pairs_improve open_boundary_and_constrained_vertices_stay
   lambda_one_returns_input_normals zero_iterations_change_nothing cancel_leaves_mesh_unchanged
   bad_parameters_are_rejected noise_is_seeded metrics_on_hand_computed_cases)
+
+add_denoising_test_program(test_mesh_types)
+if(MESH_DENOISING_WITH_OPENMESH)
+  find_package(OpenMesh CONFIG QUIET)
+endif()
+if(OpenMesh_FOUND)
+  message(STATUS "OpenMesh found: the mesh-type test covers OpenMesh::TriMesh_ArrayKernelT")
+  target_link_libraries(test_mesh_types PRIVATE OpenMeshCore)
+  target_compile_definitions(test_mesh_types PRIVATE MESH_DENOISING_HAS_OPENMESH _USE_MATH_DEFINES)
+else()
+  message(STATUS "OpenMesh not found: the mesh-type test covers CGAL meshes only")
+endif()
+add_denoising_cases(test_mesh_types mesh_types_agree solvers_agree parameter_order_does_not_matter)
+
+# The command-line tool: exit codes, messages and files.
+if(TARGET bilateral_denoise)
+  set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  file(MAKE_DIRECTORY ${cli_dir})
+  set(noisy ${MESH_DENOISING_DATA_DIR}/fandisk_noisy.off)
+  function(add_cli_test name code)
+    cmake_parse_arguments(T "" "OUTPUT;EXPECT_OUTPUT;STDOUT;STDERR;PREPARE;UNCHANGED" "ARGS" ${ARGN})
+    string(REPLACE ";" "|" args "${T_ARGS}") # a CMake list would split the command line
+    set(defs -DCLI=$<TARGET_FILE:bilateral_denoise> "-DARGS=${args}" -DEXPECT_CODE=${code})
+    if(T_OUTPUT)
+      list(APPEND defs -DOUTPUT=${T_OUTPUT} -DEXPECT_OUTPUT=${T_EXPECT_OUTPUT})
+    endif()
+    if(T_STDOUT)
+      list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
+    endif()
+    if(T_STDERR)
+      list(APPEND defs "-DEXPECT_STDERR=${T_STDERR}")
+    endif()
+    if(T_PREPARE)
+      list(APPEND defs "-DPREPARE=${T_PREPARE}")
+    endif()
+    if(T_UNCHANGED)
+      list(APPEND defs "-DCHECK_UNCHANGED=${T_UNCHANGED}" "-DPREPARE_SRC=${noisy}")
+    endif()
+    add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  endfunction()
+
+  add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*\\[0.3\\].*--lambda L.*\\[0.07\\]")
+  add_cli_test(local 0 ARGS ${noisy} ${cli_dir}/local.off OUTPUT ${cli_dir}/local.off EXPECT_OUTPUT ON
+               STDOUT "12946 faces.*local \\(Scheme I\\).*sigma_c=[0-9.e-]+ \\(automatic\\).*normal filter [0-9.]+ s")
+  add_cli_test(global_obj 0 ARGS ${noisy} ${cli_dir}/global.obj --scheme global --lambda 0.01 --sigma-s 0.35
+               OUTPUT ${cli_dir}/global.obj EXPECT_OUTPUT ON STDOUT "global \\(Scheme II\\).*lambda=0.01")
+  add_cli_test(edge_recompute_ply 0 ARGS ${noisy} ${cli_dir}/edge.ply --neighborhood edge --recompute-weights
+               --normal-iterations 8 --vertex-iterations 5 --sigma-c 0.02
+               OUTPUT ${cli_dir}/edge.ply EXPECT_OUTPUT ON STDOUT "sigma_c=0.02 .*neighborhood=edge.*recompute_weights=yes")
+  add_cli_test(stl 0 ARGS ${noisy} ${cli_dir}/out.stl OUTPUT ${cli_dir}/out.stl EXPECT_OUTPUT ON)
+  add_cli_test(no_arguments 2 STDERR "expected INPUT and OUTPUT")
+  add_cli_test(unknown_option 2 ARGS ${noisy} ${cli_dir}/x.off --frobnicate STDERR "unknown option --frobnicate")
+  add_cli_test(bad_number 2 ARGS ${noisy} ${cli_dir}/x.off --sigma-s abc STDERR "expects a number")
+  add_cli_test(bad_sigma 2 ARGS ${noisy} ${cli_dir}/bad_sigma.off --sigma-s -1
+               OUTPUT ${cli_dir}/bad_sigma.off EXPECT_OUTPUT OFF STDERR "sigma_s must be positive")
+  add_cli_test(bad_lambda 2 ARGS ${noisy} ${cli_dir}/x.off --scheme global --lambda 0 STDERR "lambda must be in")
+  add_cli_test(bad_iterations 2 ARGS ${noisy} ${cli_dir}/x.off --normal-iterations -4 STDERR "number_of_iterations")
+  add_cli_test(missing_input 1 ARGS ${cli_dir}/does_not_exist.off ${cli_dir}/missing.off
+               OUTPUT ${cli_dir}/missing.off EXPECT_OUTPUT OFF STDERR "no such file")
+  add_cli_test(garbage_input 1 ARGS ${cli_dir}/garbage_in.off ${cli_dir}/garbage.off
+               PREPARE "${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake|${cli_dir}/garbage_in.off"
+               OUTPUT ${cli_dir}/garbage.off EXPECT_OUTPUT OFF STDERR "cannot read")
+  add_cli_test(unsupported_format 1 ARGS ${noisy} ${cli_dir}/out.xyz STDERR "unsupported output format")
+  add_cli_test(unwritable_output 1 ARGS ${noisy} ${cli_dir}/no/such/dir/out.off STDERR "cannot write")
+  add_cli_test(same_path 1 ARGS ${cli_dir}/same.off ${cli_dir}/same.off
+               PREPARE "${noisy}|${cli_dir}/same.off" UNCHANGED ${cli_dir}/same.off STDERR "same file")
+endif()
+
+# Install into a scratch prefix, then build and run a downstream project against it.
+set(install_prefix ${CMAKE_CURRENT_BINARY_DIR}/install_prefix)
+add_test(NAME install.package
+         COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${install_prefix})
+set_tests_properties(install.package PROPERTIES FIXTURES_SETUP installed)
+add_test(NAME install.downstream_project
+         COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+                 ${CMAKE_CURRENT_SOURCE_DIR}/downstream ${CMAKE_CURRENT_BINARY_DIR}/downstream
+                 --build-generator ${CMAKE_GENERATOR}
+                 --build-options -DCMAKE_PREFIX_PATH=${install_prefix} -DCMAKE_BUILD_TYPE=Release
+                                 -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 --test-command downstream)
+set_tests_properties(install.downstream_project PROPERTIES FIXTURES_REQUIRED installed
+                     PASS_REGULAR_EXPRESSION "downstream: 20 faces denoised")

@@ -1,0 +1,233 @@
+// Genericity: the same result on Surface_mesh, Polyhedron_3 (with and without ids) and OpenMesh;
+// two solvers agree; parameter packs in any order; packs passed on to CGAL functions.
+#include "check.h"
+
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Polyhedron_items_with_id_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+
+#if defined(MESH_DENOISING_HAS_OPENMESH)
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+#endif
+
+#include <CGAL/Mesh_denoising/denoise_mesh.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Surface_mesh = CGAL::Surface_mesh<Point>;
+using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+using Polyhedron_with_id = CGAL::Polyhedron_3<Kernel, CGAL::Polyhedron_items_with_id_3>;
+namespace MD = CGAL::Mesh_denoising;
+namespace params = CGAL::Mesh_denoising::parameters;
+
+#if defined(MESH_DENOISING_HAS_OPENMESH)
+struct Double_traits : public OpenMesh::DefaultTraits
+{
+  typedef OpenMesh::Vec3d Point;
+  typedef OpenMesh::Vec3d Normal;
+};
+using Open_mesh = OpenMesh::TriMesh_ArrayKernelT<Double_traits>;
+
+// CGAL 5.5's own point map for OpenMesh writes through float; this one keeps the doubles.
+struct Open_mesh_point_map
+{
+  using key_type = boost::graph_traits<Open_mesh>::vertex_descriptor;
+  using value_type = Point;
+  using reference = Point;
+  using category = boost::read_write_property_map_tag;
+  Open_mesh* mesh;
+
+  friend Point get(const Open_mesh_point_map& m, key_type v)
+  {
+    const auto& p = m.mesh->point(v);
+    return Point(p[0], p[1], p[2]);
+  }
+  friend void put(const Open_mesh_point_map& m, key_type v, const Point& p)
+  {
+    m.mesh->set_point(v, OpenMesh::Vec3d(p.x(), p.y(), p.z()));
+  }
+};
+#endif
+
+// The point map a test uses: the mesh's own, except for OpenMesh.
+template <typename Mesh>
+auto point_map(Mesh& m)
+{
+  return get(CGAL::vertex_point, m);
+}
+#if defined(MESH_DENOISING_HAS_OPENMESH)
+template <>
+auto point_map<Open_mesh>(Open_mesh& m)
+{
+  return Open_mesh_point_map{&m};
+}
+#endif
+
+namespace {
+
+Surface_mesh reference_mesh()
+{
+  Surface_mesh m;
+  const std::string path = std::string(MESH_DENOISING_DATA_DIR) + "/fandisk_noisy.off";
+  if(!CGAL::IO::read_polygon_mesh(path, m))
+  {
+    std::cerr << "cannot read " << path << std::endl;
+    std::exit(1);
+  }
+  return m;
+}
+
+// Positions in vertex order, then the filtered normals in face order.
+struct Result
+{
+  std::vector<Point> points;
+  std::vector<Vector> normals;
+};
+
+double max_difference(const Result& a, const Result& b)
+{
+  if(a.points.size() != b.points.size() || a.normals.size() != b.normals.size())
+    return 1e300;
+  double d = 0;
+  for(std::size_t i = 0; i < a.points.size(); ++i)
+    d = std::max(d, std::sqrt(CGAL::squared_distance(a.points[i], b.points[i])));
+  for(std::size_t i = 0; i < a.normals.size(); ++i)
+    d = std::max(d, std::sqrt((a.normals[i] - b.normals[i]).squared_length()));
+  return d;
+}
+
+// Copies the reference mesh into `Mesh`, denoises it and collects the result.
+template <typename Mesh, typename NP>
+Result run(const NP& np)
+{
+  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
+  Mesh m;
+  const auto vpm = point_map(m);
+  CGAL::copy_face_graph(reference_mesh(), m, CGAL::parameters::default_values(),
+                        CGAL::parameters::vertex_point_map(vpm));
+  std::map<face_descriptor, Vector> normal_of;
+  CHECK(MD::denoise_mesh(m, np.face_normal_map(boost::make_assoc_property_map(normal_of))
+                              .vertex_point_map(vpm)));
+  Result r;
+  for(auto v : vertices(m))
+  {
+    const auto& p = get(vpm, v);
+    r.points.emplace_back(p.x(), p.y(), p.z());
+  }
+  for(auto f : faces(m))
+    r.normals.push_back(normal_of.at(f));
+  return r;
+}
+
+template <typename NP>
+void check_all_mesh_types_agree(const char* label, const NP& np)
+{
+  const Result sm = run<Surface_mesh>(np);
+  const double poly = max_difference(sm, run<Polyhedron>(np));
+  const double poly_id = max_difference(sm, run<Polyhedron_with_id>(np));
+  std::cout << "  " << label << ": Polyhedron_3 " << poly << ", with ids " << poly_id;
+  CHECK(poly < 1e-9);
+  CHECK(poly_id < 1e-9);
+#if defined(MESH_DENOISING_HAS_OPENMESH)
+  const double om = max_difference(sm, run<Open_mesh>(np));
+  std::cout << ", OpenMesh " << om;
+  CHECK(om < 1e-9);
+#endif
+  std::cout << std::endl;
+}
+
+} // namespace
+
+TEST_CASE(mesh_types_agree)
+{
+#if !defined(MESH_DENOISING_HAS_OPENMESH)
+  std::cout << "  OpenMesh not found at configure time: comparing CGAL meshes only" << std::endl;
+#endif
+  check_all_mesh_types_agree("local", params::scheme(MD::Scheme::local));
+  check_all_mesh_types_agree("local, edge, recomputed",
+                             params::face_neighborhood(MD::Face_neighborhood::edge).recompute_weights(true));
+  check_all_mesh_types_agree("global", params::scheme(MD::Scheme::global).lambda(0.01));
+  return 0;
+}
+
+TEST_CASE(solvers_agree)
+{
+  using Cholesky = CGAL::Eigen_solver_traits<
+    Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+  using Eigen_cg = CGAL::Eigen_solver_traits<
+    Eigen::ConjugateGradient<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::Lower | Eigen::Upper>>;
+  for(double lambda : {0.1, 0.001})
+  {
+    const auto np = params::scheme(MD::Scheme::global).lambda(lambda);
+    const Result ldlt = run<Surface_mesh>(np.sparse_linear_solver(Cholesky()));
+    const Result cg_default = run<Surface_mesh>(np);
+    const Result cg_tight = run<Surface_mesh>(np.sparse_linear_solver(MD::Eigen_conjugate_gradient_traits(1e-12)));
+    Eigen_cg eigen_cg;
+    eigen_cg.solver().setTolerance(1e-12);
+    const Result cg_cgal = run<Surface_mesh>(np.sparse_linear_solver(eigen_cg));
+    const double d_default = max_difference(ldlt, cg_default);
+    const double d_tight = max_difference(ldlt, cg_tight);
+    const double d_cgal = max_difference(ldlt, cg_cgal);
+    std::cout << "  lambda " << lambda << ": |LDLT - CG(1e-6)| " << d_default
+              << ", |LDLT - CG(1e-12)| " << d_tight << ", |LDLT - CGAL traits CG| " << d_cgal
+              << std::endl;
+    // positions are in units of the mesh: its bounding box is about 0.1 wide
+    CHECK(d_default < 1e-4);
+    CHECK(d_tight < 1e-8);
+    CHECK(d_cgal < 1e-8);
+  }
+  return 0;
+}
+
+TEST_CASE(parameter_order_does_not_matter)
+{
+  std::set<int> none;
+  auto constrained = CGAL::make_boolean_property_map(none);
+  const Result a = run<Surface_mesh>(params::sigma_s(0.4)
+                                       .number_of_iterations(7)
+                                       .face_neighborhood(MD::Face_neighborhood::edge)
+                                       .vertex_is_constrained_map(constrained)
+                                       .number_of_vertex_iterations(12)
+                                       .recompute_weights(true));
+  const Result b = run<Surface_mesh>(params::recompute_weights(true)
+                                       .number_of_vertex_iterations(12)
+                                       .vertex_is_constrained_map(constrained)
+                                       .face_neighborhood(MD::Face_neighborhood::edge)
+                                       .number_of_iterations(7)
+                                       .sigma_s(0.4));
+  const Result c = run<Surface_mesh>(params::number_of_iterations(7)
+                                       .sigma_s(0.4)
+                                       .recompute_weights(true)
+                                       .face_neighborhood(MD::Face_neighborhood::edge)
+                                       .number_of_vertex_iterations(12));
+  const Result defaults = run<Surface_mesh>(params::default_values());
+  CHECK(max_difference(a, b) == 0.0);
+  CHECK(max_difference(a, c) == 0.0);
+  CHECK(max_difference(a, defaults) > 1e-6); // the parameters were read at all
+
+  // a plain CGAL pack works too, and so does ours given to a CGAL function
+  const Result d = run<Surface_mesh>(CGAL::parameters::number_of_iterations(7));
+  const Result e = run<Surface_mesh>(params::number_of_iterations(7));
+  CHECK(max_difference(d, e) == 0.0);
+
+  Surface_mesh m = reference_mesh();
+  auto fnormals = m.add_property_map<Surface_mesh::Face_index, Vector>("f:pmp").first;
+  CGAL::Polygon_mesh_processing::compute_face_normals(
+    m, fnormals, params::sigma_s(0.3).geom_traits(Kernel()).lambda(0.5));
+  const auto f0 = *faces(m).begin();
+  CHECK(std::abs(fnormals[f0].squared_length() - 1.0) < 1e-12);
+  return 0;
+}
+
+int main(int argc, char** argv) { return test::main(argc, argv); }
