@@ -17,6 +17,7 @@ endif()
 include(CTest)
 
 option(MESH_DENOISING_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
+option(MESH_DENOISING_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(MESH_DENOISING_WITH_OPENMESH "Test on OpenMesh meshes if OpenMesh is found" ON)
 
 find_package(CGAL 5.5 REQUIRED)
@@ -39,6 +40,9 @@ set(MESH_DENOISING_SHARED_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared/data
 
 if(MESH_DENOISING_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(MESH_DENOISING_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(test)

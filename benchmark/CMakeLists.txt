@@ -1,0 +1,2 @@
+add_executable(denoise_pair denoise_pair.cpp)
+target_link_libraries(denoise_pair PRIVATE Mesh_denoising::Mesh_denoising)

@@ -1,0 +1,94 @@
+// Denoises a noisy mesh and compares it with its clean version (same vertices and faces):
+//   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S] [--normal-iterations K]
+//                [--vertex-iterations T] [--lambda L] [--neighborhood vertex|edge]
+//                [--recompute-weights] [--solver cg|ldlt] [--repeat N]
+// Prints one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
+// time of the library call (no I/O) over N runs.
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <CGAL/Mesh_denoising/add_noise.h>
+#include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/metrics.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+namespace MD = CGAL::Mesh_denoising;
+using Cholesky = CGAL::Eigen_solver_traits<
+  Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+
+int main(int argc, char** argv)
+{
+  if(argc < 3)
+  {
+    std::fprintf(stderr, "usage: denoise_pair NOISY CLEAN [options]\n");
+    return 2;
+  }
+  Mesh noisy, clean;
+  if(!CGAL::IO::read_polygon_mesh(argv[1], noisy) || !CGAL::IO::read_polygon_mesh(argv[2], clean))
+  {
+    std::fprintf(stderr, "cannot read the meshes\n");
+    return 1;
+  }
+  std::string scheme = "local", neighborhood = "vertex", solver = "cg";
+  double sigma_s = MD::internal::default_sigma_s, lambda = MD::internal::default_lambda;
+  int K = MD::internal::default_normal_iterations, T = MD::internal::default_vertex_iterations;
+  int repeat = 1;
+  bool recompute = false;
+  for(int i = 3; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if(a == "--scheme") scheme = next();
+    else if(a == "--sigma-s") sigma_s = std::atof(next().c_str());
+    else if(a == "--normal-iterations") K = std::atoi(next().c_str());
+    else if(a == "--vertex-iterations") T = std::atoi(next().c_str());
+    else if(a == "--lambda") lambda = std::atof(next().c_str());
+    else if(a == "--neighborhood") neighborhood = next();
+    else if(a == "--recompute-weights") recompute = true;
+    else if(a == "--solver") solver = next();
+    else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
+    else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
+  }
+  const auto np = MD::parameters::sigma_s(sigma_s)
+                    .number_of_iterations(K)
+                    .number_of_vertex_iterations(T)
+                    .lambda(lambda)
+                    .recompute_weights(recompute)
+                    .face_neighborhood(neighborhood == "edge" ? MD::Face_neighborhood::edge
+                                                              : MD::Face_neighborhood::vertex)
+                    .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
+  std::vector<double> times;
+  Mesh m;
+  for(int r = 0; r < repeat; ++r)
+  {
+    m = noisy;
+    const auto t = std::chrono::steady_clock::now();
+    if(solver == "ldlt")
+      MD::denoise_mesh(m, np.sparse_linear_solver(Cholesky()));
+    else
+      MD::denoise_mesh(m, np);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+  }
+  std::sort(times.begin(), times.end());
+  const double mel = MD::mean_edge_length(clean);
+  const MD::Normal_error before = MD::normal_error<Kernel>(noisy, clean);
+  const MD::Normal_error after = MD::normal_error<Kernel>(m, clean);
+  std::printf("%s faces=%zu scheme=%s solver=%s sigma_s=%g K=%d T=%d lambda=%g nb=%s recompute=%d: "
+              "E_v/mel %.4f -> %.4f, MSAE %.5f -> %.5f, angle %.2f -> %.2f deg, flips %zu -> %zu, "
+              "time %.3f s\n",
+              argv[1], num_faces(m), scheme.c_str(), solver.c_str(), sigma_s, K, T, lambda,
+              neighborhood.c_str(), int(recompute), MD::vertex_error<Kernel>(noisy, clean) / mel,
+              MD::vertex_error<Kernel>(m, clean) / mel, before.msae, after.msae, before.mean_angle,
+              after.mean_angle, before.flipped, after.flipped, times[times.size() / 2]);
+  return 0;
+}
