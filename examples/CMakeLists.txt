@@ -8,3 +8,14 @@ endforeach()
 
 add_executable(bilateral_denoise cli/bilateral_denoise.cpp)
 target_link_libraries(bilateral_denoise PRIVATE Mesh_denoising::Mesh_denoising)
+
+# Each example runs as a test on the shipped meshes.
+if(BUILD_TESTING)
+  set(example_dir ${CMAKE_CURRENT_BINARY_DIR}/runs)
+  file(MAKE_DIRECTORY ${example_dir})
+  foreach(example denoise_surface_mesh global_scheme_with_solver polyhedron_without_ids filter_normals_only)
+    add_test(NAME example.${example} COMMAND ${example} WORKING_DIRECTORY ${example_dir})
+  endforeach()
+  add_test(NAME example.add_noise
+           COMMAND add_noise ${MESH_DENOISING_DATA_DIR}/fandisk.off ${example_dir}/noisy.off 0.3 2011)
+endif()

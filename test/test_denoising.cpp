@@ -196,6 +196,44 @@ TEST_CASE(lambda_one_returns_input_normals)
   return 0;
 }
 
+TEST_CASE(face_area_map_is_used)
+{
+  Mesh m = load(shipped + "/fandisk_noisy.off");
+  auto area = m.add_property_map<Mesh::Face_index, double>("f:area", 0.0).first;
+  for(auto f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    area[f] = std::sqrt(CGAL::squared_area(m.point(source(h, m)), m.point(target(h, m)),
+                                           m.point(target(next(h, m), m))));
+  }
+  auto constant = m.add_property_map<Mesh::Face_index, double>("f:one", 1.0).first;
+  auto own = m.add_property_map<Mesh::Face_index, Vector>("f:own").first;
+  auto given = m.add_property_map<Mesh::Face_index, Vector>("f:given").first;
+  auto uniform = m.add_property_map<Mesh::Face_index, Vector>("f:uniform").first;
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+  {
+    auto run = [&](auto normals, auto np) {
+      if(scheme == MD::Scheme::local)
+        CHECK(MD::filter_face_normals_local(m, normals, np));
+      else
+        CHECK(MD::filter_face_normals_global(m, normals, np));
+    };
+    run(own, params::default_values());
+    run(given, params::face_area_map(area));
+    run(uniform, params::face_area_map(constant));
+    double d_given = 0, d_uniform = 0;
+    for(auto f : faces(m))
+    {
+      d_given = std::max(d_given, std::sqrt((own[f] - given[f]).squared_length()));
+      d_uniform = std::max(d_uniform, std::sqrt((own[f] - uniform[f]).squared_length()));
+    }
+    std::cout << "  scheme " << int(scheme) << ": own vs given areas " << d_given << ", vs uniform " << d_uniform << std::endl;
+    CHECK(d_given < 1e-9);    // the same areas give the same normals (CG rounding aside)
+    CHECK(d_uniform > 1e-6);  // other areas give other normals
+  }
+  return 0;
+}
+
 TEST_CASE(zero_iterations_change_nothing)
 {
   const Mesh m = load(shipped + "/fandisk_noisy.off");
