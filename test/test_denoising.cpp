@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/generators.h>
 
 #include <CGAL/Mesh_denoising/add_noise.h>
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
@@ -346,6 +347,49 @@ TEST_CASE(noise_is_seeded)
   return 0;
 }
 
+TEST_CASE(noise_kinds)
+{
+  // the variates themselves, so that a platform that draws differently is caught
+  MD::internal::Portable_normal g(1);
+  CHECK(std::abs(g.uniform() - 0.13387664401253269) < 1e-16);
+  CHECK(std::abs(g() - -1.9030114103063831) < 1e-15);
+  CHECK(std::abs(g() - 0.60230512991790608) < 1e-15);
+
+  // on a flat grid the vertex normals are +z: normal noise moves vertices along z only
+  Mesh grid;
+  CGAL::make_grid(40, 40, grid, true);
+  for(auto v : vertices(grid))
+    grid.point(v) = Point(grid.point(v).x(), grid.point(v).y(), 0.0);
+  const double mel = MD::mean_edge_length(grid);
+  for(MD::Noise kind : {MD::Noise::gaussian_normal, MD::Noise::impulsive})
+  {
+    Mesh m = grid;
+    MD::add_noise(m, kind, 0.5, 3, 0.2);
+    std::size_t moved = 0;
+    double planar = 0, sq = 0;
+    for(auto v : vertices(m))
+    {
+      const Point &p = m.point(v), &q = grid.point(v);
+      planar = std::max(planar, std::abs(p.x() - q.x()) + std::abs(p.y() - q.y()));
+      moved += p.z() != 0.0 ? 1 : 0;
+      sq += p.z() * p.z();
+    }
+    const double n = double(num_vertices(m));
+    const double rms = std::sqrt(sq / double(std::max<std::size_t>(moved, 1))) / mel;
+    std::cout << "  " << (kind == MD::Noise::impulsive ? "impulsive" : "normal") << ": moved "
+              << moved << " of " << n << ", rms of the moved / mel " << rms << std::endl;
+    CHECK(planar == 0.0);
+    CHECK(std::abs(rms - 0.5) < 0.05);
+    if(kind == MD::Noise::impulsive)
+      CHECK(std::abs(double(moved) / n - 0.2) < 0.03);
+    else
+      CHECK(moved == num_vertices(m));
+  }
+  CHECK_THROWS(MD::add_noise(grid, MD::Noise::impulsive, 0.1, 1, 1.5), std::invalid_argument);
+  CHECK_THROWS(MD::add_noise(grid, MD::Noise::gaussian, -0.1, 1), std::invalid_argument);
+  return 0;
+}
+
 TEST_CASE(metrics_on_hand_computed_cases)
 {
   // a unit square of two triangles, and a copy shifted by d along its normal
@@ -361,6 +405,27 @@ TEST_CASE(metrics_on_hand_computed_cases)
   const Mesh truth = square(0), shifted = square(d);
   // every vertex is at distance d, so E_v = sqrt(sum_v A(v) d^2 / (3 sum S)) = d
   CHECK(std::abs(MD::vertex_error<Kernel>(shifted, truth) - d) < 1e-12);
+  CHECK(std::abs(MD::Hausdorff_distance(shifted, truth) - d) < 1e-12);
+  // one vertex lifted by h: the farthest point is that vertex, at distance h from the plane
+  Mesh lifted = truth;
+  const double h = 0.25;
+  lifted.point(*vertices(lifted).begin()) = Point(0, 0, h);
+  CHECK(std::abs(MD::Hausdorff_distance(lifted, truth) - h) < 1e-12);
+  // E_v weights each vertex by its ring area: the lifted corner's two faces, the others' rings
+  {
+    double total = 0, sum = 0;
+    std::vector<double> face_area;
+    for(auto f : faces(lifted))
+    {
+      const auto k = halfedge(f, lifted);
+      face_area.push_back(std::sqrt(CGAL::squared_area(lifted.point(source(k, lifted)),
+                                                        lifted.point(target(k, lifted)),
+                                                        lifted.point(target(next(k, lifted), lifted)))));
+      total += face_area.back();
+    }
+    sum = (face_area[0] + face_area[1]) * h * h; // vertex a is in both faces
+    CHECK(std::abs(MD::vertex_error<Kernel>(lifted, truth) - std::sqrt(sum / (3 * total))) < 1e-12);
+  }
   CHECK(MD::normal_error<Kernel>(shifted, truth).msae < 1e-20);
 
   // tilt one triangle's vertex so that its normal turns by a known angle

@@ -14,6 +14,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -123,6 +124,29 @@ Normal_error normal_error(const TriangleMesh& mesh, const TriangleMesh& truth)
     e.mean_angle *= 180.0 / (3.14159265358979323846 * double(n));
   }
   return e;
+}
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+  An approximation of the symmetric Hausdorff distance between the surfaces `a` and `b`: the
+  largest distance from a sample point of one surface to the other surface, both ways, through
+  `CGAL::Polygon_mesh_processing::approximate_symmetric_Hausdorff_distance()`. Each surface is
+  sampled at its vertices and at `points_per_face * num_faces()` random points (seeded, so the
+  result repeats) spread uniformly over its area.
+  \pre both meshes are non-empty triangle meshes.
+*/
+template <typename TriangleMesh>
+double Hausdorff_distance(const TriangleMesh& a, const TriangleMesh& b, unsigned points_per_face = 10)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  auto sampling = [&](const TriangleMesh& tm) {
+    return CGAL::parameters::use_random_uniform_sampling(true)
+      .number_of_points_on_faces(std::size_t(points_per_face) * num_faces(tm))
+      .do_sample_edges(false)
+      .random_seed(1);
+  };
+  return (std::max)(PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(a, b, sampling(a)),
+                    PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(b, a, sampling(b)));
 }
 
 } // namespace Mesh_denoising
