@@ -10,7 +10,9 @@
 
 #include <cmath>
 #include <functional>
+#include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -82,17 +84,15 @@ inline void bilateral_weights(const Csr& nb, const std::vector<double>& spatial,
       w[k] = spatial[k] * std::exp(-squared_length(normals[i] - normals[nb.items[k]]) * inv);
 }
 
-// Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j). A face whose weights
-// sum to zero keeps its normal. Returns false if cancelled.
-inline bool filter_normals_local(const Normal_field& field, double sigma_s, double sigma_c,
-                                 unsigned iterations, bool recompute_weights,
-                                 std::vector<Vec3>& out, const Progress& progress)
+// Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j), starting from the
+// input normals with the weights `w` measured on them. With `recompute_weights`, `w` is measured
+// again on the current normals before each later iteration. A face whose weights sum to zero
+// keeps its normal. Returns false if cancelled.
+inline bool iterate_local(const Normal_field& field, const std::vector<double>& spatial,
+                          std::vector<double>& w, double sigma_s, unsigned iterations,
+                          bool recompute_weights, std::vector<Vec3>& out, const Progress& progress)
 {
   const Csr& nb = field.neighbors;
-  const std::vector<double> spatial = spatial_weights(field, sigma_c);
-  std::vector<double> w;
-  bilateral_weights(nb, spatial, field.normals, sigma_s, w);
-
   out = field.normals;
   std::vector<Vec3> next(out.size());
   for(unsigned it = 0; it < iterations; ++it)
@@ -113,50 +113,63 @@ inline bool filter_normals_local(const Normal_field& field, double sigma_s, doub
   return true;
 }
 
-// Scheme II, Eq. 7-10: solve [(1 - lambda) M^T A M + lambda A] N = lambda A N0 with M = I - W,
-// W the row-normalised omega and A = diag(S_i / mean S), then normalise each row of N.
-// A face whose weights sum to zero has no smoothness equation. `Solver` models
-// CGAL's SparseLinearAlgebraWithFactorTraits_d. Throws std::runtime_error if the solver fails.
-template <typename Solver>
-void filter_normals_global(const Normal_field& field, double sigma_s, double sigma_c, double lambda,
-                           Solver& solver, std::vector<Vec3>& out)
+inline bool filter_normals_local(const Normal_field& field, double sigma_s, double sigma_c,
+                                 unsigned iterations, bool recompute_weights,
+                                 std::vector<Vec3>& out, const Progress& progress)
 {
-  using NT = typename Solver::NT;
-  using Matrix = typename Solver::Matrix;
-  using Vector = typename Solver::Vector;
+  const std::vector<double> spatial = spatial_weights(field, sigma_c);
+  std::vector<double> w;
+  bilateral_weights(field.neighbors, spatial, field.normals, sigma_s, w);
+  return iterate_local(field, spatial, w, sigma_s, iterations, recompute_weights, out, progress);
+}
 
+// The weights of Scheme II: W, the bilateral weights row-normalised (a row without weight gets
+// no smoothness term), and A_i = S_i / mean S.
+struct Global_weights
+{
+  std::vector<double> W;      // aligned with the neighbour CSR
+  std::vector<char> has_row;  // the face has a smoothness equation
+  std::vector<double> A;
+};
+
+inline Global_weights global_weights(const Normal_field& field, double sigma_s, double sigma_c)
+{
   const Csr& nb = field.neighbors;
   const std::size_t n = nb.rows();
-  std::vector<double> w;
-  bilateral_weights(nb, spatial_weights(field, sigma_c), field.normals, sigma_s, w);
-
-  // row-normalise W; rows without weight get no smoothness term
-  std::vector<char> has_row(n, 0);
+  Global_weights g;
+  bilateral_weights(nb, spatial_weights(field, sigma_c), field.normals, sigma_s, g.W);
+  g.has_row.assign(n, 0);
   for(std::size_t i = 0; i < n; ++i)
   {
     double s = 0;
     for(Index k = nb.begin(i); k < nb.end(i); ++k)
-      s += w[k];
+      s += g.W[k];
     if(s > 0)
     {
-      has_row[i] = 1;
+      g.has_row[i] = 1;
       for(Index k = nb.begin(i); k < nb.end(i); ++k)
-        w[k] /= s;
+        g.W[k] /= s;
     }
   }
-
   double mean_area = 0;
   for(double a : field.areas)
     mean_area += a;
   mean_area /= double(n);
-  // A zero-area face keeps a tiny weight so that the system stays definite.
-  std::vector<double> A(n);
+  // a zero-area face keeps a tiny weight so that the system stays definite
+  g.A.resize(n);
   for(std::size_t i = 0; i < n; ++i)
-    A[i] = mean_area > 0 ? std::max(field.areas[i] / mean_area, 1e-12) : 1.0;
+    g.A[i] = mean_area > 0 ? std::max(field.areas[i] / mean_area, 1e-12) : 1.0;
+  return g;
+}
 
-  // Row j of M^T A M is sum over the rows i of M that hold column j, i.e. i = j or i in N(j)
-  // (N is symmetric), of A_i M_ij M_i. Accumulated densely over the touched columns.
-  Matrix P(static_cast<int>(n));
+// Fills P = (1 - lambda) M^T A M + lambda A, with M = I - W (Eq. 10), through add_coef, both
+// triangles. Row j of M^T A M sums, over the rows i of M that hold column j (i = j or i in N(j),
+// N being symmetric), A_i M_ij M_i; it is accumulated densely over the touched columns.
+template <typename Matrix>
+void assemble_global_matrix(const Csr& nb, const Global_weights& g, double lambda, Matrix& P)
+{
+  using NT = typename Matrix::NT;
+  const std::size_t n = nb.rows();
   std::vector<double> acc(n, 0.0);
   std::vector<char> touched(n, 0);
   std::vector<Index> cols;
@@ -165,28 +178,28 @@ void filter_normals_global(const Normal_field& field, double sigma_s, double sig
       return 1.0;
     for(Index k = nb.begin(i); k < nb.end(i); ++k)
       if(nb.items[k] == j)
-        return -w[k];
+        return -g.W[k];
     return 0.0;
+  };
+  auto add = [&](Index col, double v) {
+    if(!touched[col]) { touched[col] = 1; cols.push_back(col); }
+    acc[col] += v;
   };
   for(std::size_t j = 0; j < n; ++j)
   {
     cols.clear();
-    auto add = [&](Index col, double v) {
-      if(!touched[col]) { touched[col] = 1; cols.push_back(col); }
-      acc[col] += v;
-    };
     auto row_contribution = [&](std::size_t i) {
-      if(!has_row[i])
+      if(!g.has_row[i])
         return;
-      const double aij = (1.0 - lambda) * A[i] * m_entry(i, j);
+      const double aij = (1.0 - lambda) * g.A[i] * m_entry(i, j);
       add(static_cast<Index>(i), aij);
       for(Index k = nb.begin(i); k < nb.end(i); ++k)
-        add(nb.items[k], -aij * w[k]);
+        add(nb.items[k], -aij * g.W[k]);
     };
     row_contribution(j);
     for(Index k = nb.begin(j); k < nb.end(j); ++k)
       row_contribution(nb.items[k]);
-    add(static_cast<Index>(j), lambda * A[j]);
+    add(static_cast<Index>(j), lambda * g.A[j]);
     for(Index col : cols)
     {
       P.add_coef(j, col, NT(acc[col]));
@@ -194,11 +207,21 @@ void filter_normals_global(const Normal_field& field, double sigma_s, double sig
       touched[col] = 0;
     }
   }
+}
 
+// Solves P N = lambda A N0 for the three coordinates, starting from N0, and normalises the rows
+// (a row that cannot be normalised keeps the input normal). Throws std::runtime_error if the
+// solver fails. `P` must outlive the solves, as `factor()` may keep a pointer to it.
+template <typename Solver, typename Matrix>
+void solve_global(const Normal_field& field, const Global_weights& g, double lambda,
+                  Solver& solver, const Matrix& P, std::vector<Vec3>& out)
+{
+  using NT = typename Solver::NT;
+  using Vector = typename Solver::Vector;
+  const std::size_t n = field.normals.size();
   NT D;
   if(!solver.factor(P, D))
     throw std::runtime_error("Mesh_denoising: the sparse solver failed to factor the global system");
-
   out.assign(n, Vec3{});
   for(int c = 0; c < 3; ++c)
   {
@@ -207,7 +230,7 @@ void filter_normals_global(const Normal_field& field, double sigma_s, double sig
     {
       const Vec3& n0 = field.normals[i];
       const double v = c == 0 ? n0.x : (c == 1 ? n0.y : n0.z);
-      B[i] = NT(lambda * A[i] * v);
+      B[i] = NT(lambda * g.A[i] * v);
       X[i] = NT(v); // warm start for iterative solvers
     }
     if(!solver.linear_solver(B, X))
@@ -219,8 +242,20 @@ void filter_normals_global(const Normal_field& field, double sigma_s, double sig
     }
   }
   for(std::size_t i = 0; i < n; ++i)
-    if(!normalize(out[i]))
+    if(!normalize(out[i]) || !std::isfinite(out[i].x + out[i].y + out[i].z))
       out[i] = field.normals[i];
+}
+
+// Scheme II, Eq. 7-10: solve [(1 - lambda) M^T A M + lambda A] N = lambda A N0, then normalise.
+// `Solver` models CGAL's SparseLinearAlgebraWithFactorTraits_d.
+template <typename Solver>
+void filter_normals_global(const Normal_field& field, double sigma_s, double sigma_c, double lambda,
+                           Solver& solver, std::vector<Vec3>& out)
+{
+  const Global_weights g = global_weights(field, sigma_s, sigma_c);
+  typename Solver::Matrix P(static_cast<int>(field.normals.size()));
+  assemble_global_matrix(field.neighbors, g, lambda, P);
+  solve_global(field, g, lambda, solver, P, out);
 }
 
 // Vertex updating of Sun et al. 2007 (Eq. 8 there): T Jacobi iterations of
