@@ -1,2 +1,8 @@
 add_executable(denoise_pair denoise_pair.cpp)
 target_link_libraries(denoise_pair PRIVATE Mesh_denoising::Mesh_denoising)
+
+add_executable(accuracy accuracy.cpp)
+target_link_libraries(accuracy PRIVATE Mesh_denoising::Mesh_denoising)
+
+add_executable(scaling scaling.cpp)
+target_link_libraries(scaling PRIVATE Mesh_denoising::Mesh_denoising)

@@ -25,51 +25,75 @@ namespace Mesh_denoising {
 
 /*!
   \ingroup PkgMeshDenoisingRef
-  The vertex error \f$ E_v \f$ of Sun et al. 2007 (Eq. 29):
-  \f$ E_v = \sqrt{\frac{1}{3 \sum_k S_k} \sum_v \big(\sum_{j \in F(v)} S_j\big)\, d(x_v, T)^2} \f$,
-  where the areas \f$ S \f$ are those of `denoised` and \f$ d(x_v, T) \f$ is the distance from a
-  vertex of `denoised` to the nearest point of the surface `truth` (any triangle, not the nearest
-  vertex). In the units of the meshes; divide by the mean edge length of `truth` to compare
-  models. The meshes need not share their connectivity.
+  A ground-truth surface prepared for repeated vertex-error queries (an AABB tree of its faces).
 
   \tparam Kernel a CGAL kernel, e.g. `Exact_predicates_inexact_constructions_kernel`
-  \tparam TriangleMesh a model of `FaceListGraph`; both meshes use their internal point maps
+  \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
+*/
+template <typename Kernel, typename TriangleMesh>
+class Ground_truth
+{
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+public:
+  /// Keeps a reference to `truth`, which must outlive this object.
+  /// \throws std::invalid_argument if `truth` has no face.
+  explicit Ground_truth(const TriangleMesh& truth)
+  {
+    if(num_faces(truth) == 0)
+      throw std::invalid_argument("Mesh_denoising: a ground truth needs faces");
+    m_tree.insert(faces(truth).first, faces(truth).second, truth);
+    m_tree.accelerate_distance_queries();
+  }
+
+  /// The vertex error \f$ E_v \f$ of Sun et al. 2007 (Eq. 29):
+  /// \f$ E_v = \sqrt{\frac{1}{3 \sum_k S_k} \sum_v \big(\sum_{j \in F(v)} S_j\big)\, d(x_v, T)^2} \f$,
+  /// where the areas \f$ S \f$ are those of `denoised` and \f$ d(x_v, T) \f$ is the distance
+  /// from a vertex of `denoised` to the nearest point of the ground-truth surface (on any
+  /// triangle, not the nearest vertex). In the units of the meshes. Isolated vertices and a mesh
+  /// of zero area contribute nothing.
+  double vertex_error(const TriangleMesh& denoised) const
+  {
+    const auto vpm = get(CGAL::vertex_point, denoised);
+    auto area = [&](typename boost::graph_traits<TriangleMesh>::face_descriptor f) {
+      const auto h = halfedge(f, denoised);
+      return std::sqrt(CGAL::to_double(CGAL::squared_area(
+        get(vpm, source(h, denoised)), get(vpm, target(h, denoised)),
+        get(vpm, target(next(h, denoised), denoised)))));
+    };
+    double total_area = 0, sum = 0;
+    for(auto f : faces(denoised))
+      total_area += area(f);
+    for(auto v : vertices(denoised))
+    {
+      if(halfedge(v, denoised) == boost::graph_traits<TriangleMesh>::null_halfedge())
+        continue;
+      double ring_area = 0;
+      for(auto f : faces_around_target(halfedge(v, denoised), denoised))
+        if(f != boost::graph_traits<TriangleMesh>::null_face())
+          ring_area += area(f);
+      if(ring_area > 0)
+        sum += ring_area * CGAL::to_double(m_tree.squared_distance(get(vpm, v)));
+    }
+    return total_area > 0 ? std::sqrt(sum / (3.0 * total_area)) : 0.0;
+  }
+
+private:
+  Tree m_tree;
+};
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+  The vertex error \f$ E_v \f$ of `denoised` against the surface `truth`; see
+  `Ground_truth::vertex_error()`. Divide by the mean edge length of `truth` to compare models.
+  The meshes need not share their connectivity.
   \throws std::invalid_argument if `truth` has no face.
 */
 template <typename Kernel, typename TriangleMesh>
 double vertex_error(const TriangleMesh& denoised, const TriangleMesh& truth)
 {
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  if(num_faces(truth) == 0)
-    throw std::invalid_argument("Mesh_denoising: vertex_error needs a ground truth with faces");
-  Tree tree(faces(truth).first, faces(truth).second, truth);
-  tree.accelerate_distance_queries();
-
-  const auto vpm = get(CGAL::vertex_point, denoised);
-  double total_area = 0, sum = 0;
-  for(auto v : vertices(denoised))
-  {
-    if(halfedge(v, denoised) == boost::graph_traits<TriangleMesh>::null_halfedge())
-      continue; // isolated: no area
-    double ring_area = 0;
-    for(auto f : faces_around_target(halfedge(v, denoised), denoised))
-      if(f != boost::graph_traits<TriangleMesh>::null_face())
-        ring_area += std::sqrt(CGAL::to_double(
-          CGAL::squared_area(get(vpm, target(halfedge(f, denoised), denoised)),
-                             get(vpm, target(next(halfedge(f, denoised), denoised), denoised)),
-                             get(vpm, source(halfedge(f, denoised), denoised)))));
-    if(ring_area > 0)
-      sum += ring_area * CGAL::to_double(tree.squared_distance(get(vpm, v)));
-  }
-  for(auto f : faces(denoised))
-  {
-    const auto h = halfedge(f, denoised);
-    total_area += std::sqrt(CGAL::to_double(CGAL::squared_area(
-      get(vpm, source(h, denoised)), get(vpm, target(h, denoised)),
-      get(vpm, target(next(h, denoised), denoised)))));
-  }
-  return total_area > 0 ? std::sqrt(sum / (3.0 * total_area)) : 0.0;
+  return Ground_truth<Kernel, TriangleMesh>(truth).vertex_error(denoised);
 }
 
 /// \ingroup PkgMeshDenoisingRef

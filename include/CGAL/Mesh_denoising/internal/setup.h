@@ -31,6 +31,7 @@ constexpr unsigned default_normal_iterations = 5;
 constexpr unsigned default_vertex_iterations = 10;
 constexpr double default_lambda = 0.07;
 constexpr Face_neighborhood default_neighborhood = Face_neighborhood::vertex;
+constexpr bool default_recompute_weights = false;
 constexpr unsigned max_iterations = 100000;
 
 struct Settings
@@ -41,7 +42,7 @@ struct Settings
   Face_neighborhood neighborhood = default_neighborhood;
   unsigned normal_iterations = default_normal_iterations;
   unsigned vertex_iterations = default_vertex_iterations;
-  bool recompute_weights = false;
+  bool recompute_weights = default_recompute_weights;
   Scheme scheme = Scheme::local;
 };
 
@@ -82,7 +83,8 @@ Settings read_settings(const NamedParameters& np)
     choose_parameter(get_parameter(np, internal_np::number_of_vertex_iterations),
                      default_vertex_iterations),
     "number_of_vertex_iterations");
-  s.recompute_weights = choose_parameter(get_parameter(np, internal_np::recompute_weights), false);
+  s.recompute_weights = choose_parameter(get_parameter(np, internal_np::recompute_weights),
+                                         default_recompute_weights);
   s.scheme = choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local);
 
   if(!(s.sigma_s > 0) || !std::isfinite(s.sigma_s))

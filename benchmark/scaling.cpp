@@ -1,0 +1,159 @@
+// Timing against model size, stage by stage, for one mesh and one scheme per process (so that
+// the peak memory is this run's own):
+//
+//   scaling MESH [--subdivide N] [--scheme local|global] [--repeat R] [--label NAME]
+//
+// The mesh is Loop-subdivided N times, perturbed with seeded Gaussian noise (0.2 x mean edge
+// length, seed 1), then denoised with the vertex neighbourhood, sigma_s = 0.35, 20 normal
+// iterations (local) or lambda = 0.01 (global), and 10 vertex iterations. Prints CSV rows
+//   label,faces,scheme,stage,seconds,rss_after_load_mb,peak_rss_mb
+// with the median over R runs of each stage.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <CGAL/Mesh_denoising/add_noise.h>
+#include <CGAL/Mesh_denoising/filter_face_normals.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+namespace MD = CGAL::Mesh_denoising;
+namespace MDI = CGAL::Mesh_denoising::internal;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double resident_mb()
+{
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while(status >> key)
+  {
+    if(key == "VmRSS:")
+    {
+      double kb = 0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    std::getline(status, key);
+  }
+  return 0;
+}
+
+double peak_mb()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc < 2)
+  {
+    std::fprintf(stderr, "usage: scaling MESH [--subdivide N] [--scheme local|global] [--repeat R] [--label NAME]\n");
+    return 2;
+  }
+  int subdivide = 0, repeat = 1;
+  std::string scheme = "local", label = argv[1];
+  for(int i = 2; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i], v = argv[i + 1];
+    if(a == "--subdivide") subdivide = std::stoi(v);
+    else if(a == "--scheme") scheme = v;
+    else if(a == "--repeat") repeat = std::max(1, std::stoi(v));
+    else if(a == "--label") label = v;
+    else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
+  }
+
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh))
+  {
+    std::fprintf(stderr, "cannot read a triangle mesh from %s\n", argv[1]);
+    return 1;
+  }
+  if(subdivide > 0)
+    CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(subdivide));
+  MD::add_noise(mesh, MD::Noise::gaussian, 0.2, 1);
+  const double rss_loaded = resident_mb();
+
+  const auto np = MD::parameters::sigma_s(0.35)
+                    .number_of_iterations(20)
+                    .lambda(0.01)
+                    .face_neighborhood(MD::Face_neighborhood::vertex)
+                    .number_of_vertex_iterations(10);
+  const MDI::Settings s = MDI::read_settings(np);
+
+  std::map<std::string, std::vector<double>> times;
+  std::vector<std::string> order;
+  auto stage = [&](const std::string& name, auto&& f) {
+    const auto t = Clock::now();
+    f();
+    if(times.find(name) == times.end())
+      order.push_back(name);
+    times[name].push_back(std::chrono::duration<double>(Clock::now() - t).count());
+  };
+
+  for(int r = 0; r < repeat; ++r)
+  {
+    Mesh m = mesh;
+    MDI::Problem p;
+    std::vector<MDI::Vec3> normals;
+    stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, np, true); });
+    if(scheme == "local")
+    {
+      std::vector<double> spatial, w;
+      stage("weights", [&] {
+        spatial = MDI::spatial_weights(p.field, p.sigma_c);
+        MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, s.sigma_s, w);
+      });
+      stage("normal filtering", [&] {
+        MDI::iterate_local(p.field, spatial, w, s.sigma_s, s.normal_iterations, false, normals, MDI::Progress{});
+      });
+    }
+    else
+    {
+      MDI::Global_weights g;
+      MD::Eigen_conjugate_gradient_traits solver;
+      MD::Eigen_conjugate_gradient_traits::Matrix P(static_cast<int>(p.field.normals.size()));
+      stage("weights", [&] { g = MDI::global_weights(p.field, s.sigma_s, p.sigma_c); });
+      stage("assembly", [&] {
+        MDI::assemble_global_matrix(p.field.neighbors, g, s.lambda, P);
+        P.eigen_object(); // Eigen builds the matrix from its triplets on first use
+      });
+      stage("solve", [&] { MDI::solve_global(p.field, g, s.lambda, solver, P, normals); });
+    }
+    std::vector<MDI::Vec3> x = p.mesh.points;
+    stage("vertex update", [&] { MDI::update_vertices(p.mesh, normals, s.vertex_iterations, x, MDI::Progress{}); });
+    stage("write back", [&] { MDI::write_points(m, x, np); });
+  }
+
+  const double peak = peak_mb();
+  double total = 0;
+  for(const std::string& name : order)
+  {
+    std::vector<double>& t = times[name];
+    std::sort(t.begin(), t.end());
+    const double median = t[t.size() / 2];
+    total += median;
+    std::printf("%s,%zu,%s,%s,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh), scheme.c_str(),
+                name.c_str(), median, rss_loaded, peak);
+  }
+  std::printf("%s,%zu,%s,total,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh), scheme.c_str(),
+              total, rss_loaded, peak);
+  return 0;
+}
