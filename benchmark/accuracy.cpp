@@ -139,7 +139,7 @@ const char* name(MD::Face_neighborhood n) { return n == MD::Face_neighborhood::v
 Method scheme_one(bool quick)
 {
   Method m;
-  m.defaults = {"Scheme I", "defaults: sigma_s=" + fmt(MDI::default_sigma_s) + " K=" +
+  m.defaults = {"Scheme I", "defaults: sigma_s=automatic K=" +
                               fmt(MDI::default_normal_iterations) + " T=" +
                               fmt(MDI::default_vertex_iterations) + " nb=" + name(MDI::default_neighborhood) +
                               " recompute=" + (MDI::default_recompute_weights ? "yes" : "no"),
@@ -164,7 +164,7 @@ Method scheme_one(bool quick)
 Method scheme_two(bool quick)
 {
   Method m;
-  m.defaults = {"Scheme II", "defaults: sigma_s=" + fmt(MDI::default_sigma_s) + " lambda=" +
+  m.defaults = {"Scheme II", "defaults: sigma_s=automatic lambda=" +
                                fmt(MDI::default_lambda) + " T=" + fmt(MDI::default_vertex_iterations) +
                                " nb=" + name(MDI::default_neighborhood),
                 [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::scheme(MD::Scheme::global)); }};

@@ -1,7 +1,7 @@
 // Denoises a noisy mesh and compares it with its clean version (same vertices and faces):
-//   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S] [--normal-iterations K]
+//   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S (0.35)] [--normal-iterations K]
 //                [--vertex-iterations T] [--lambda L] [--neighborhood vertex|edge]
-//                [--recompute-weights] [--solver cg|ldlt] [--repeat N]
+//                [--recompute-weights | --fixed-weights] [--solver cg|ldlt] [--repeat N]
 // Prints one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
 // time of the library call (no I/O) over N runs.
 #include <CGAL/Eigen_solver_traits.h>
@@ -40,10 +40,10 @@ int main(int argc, char** argv)
     return 1;
   }
   std::string scheme = "local", neighborhood = "vertex", solver = "cg";
-  double sigma_s = MD::internal::default_sigma_s, lambda = MD::internal::default_lambda;
+  double sigma_s = 0.35, lambda = MD::internal::default_lambda;
   int K = MD::internal::default_normal_iterations, T = MD::internal::default_vertex_iterations;
   int repeat = 1;
-  bool recompute = false;
+  bool recompute = MD::internal::default_recompute_weights;
   for(int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -55,6 +55,7 @@ int main(int argc, char** argv)
     else if(a == "--lambda") lambda = std::atof(next().c_str());
     else if(a == "--neighborhood") neighborhood = next();
     else if(a == "--recompute-weights") recompute = true;
+    else if(a == "--fixed-weights") recompute = false;
     else if(a == "--solver") solver = next();
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }

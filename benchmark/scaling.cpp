@@ -5,7 +5,8 @@
 //
 // The mesh is Loop-subdivided N times, perturbed with seeded Gaussian noise (0.2 x mean edge
 // length, seed 1), then denoised with the vertex neighbourhood, sigma_s = 0.35, 20 normal
-// iterations (local) or lambda = 0.01 (global), and 10 vertex iterations. Prints CSV rows
+// iterations with the range weights recomputed each time (local) or lambda = 0.01 (global), and
+// 10 vertex iterations. Prints CSV rows
 //   label,faces,scheme,stage,seconds,rss_after_load_mb,peak_rss_mb
 // with the median over R runs of each stage.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -95,7 +96,8 @@ int main(int argc, char** argv)
                     .number_of_iterations(20)
                     .lambda(0.01)
                     .face_neighborhood(MD::Face_neighborhood::vertex)
-                    .number_of_vertex_iterations(10);
+                    .number_of_vertex_iterations(10)
+                    .recompute_weights(true);
   const MDI::Settings s = MDI::read_settings(np);
 
   std::map<std::string, std::vector<double>> times;
@@ -119,10 +121,11 @@ int main(int argc, char** argv)
       std::vector<double> spatial, w;
       stage("weights", [&] {
         spatial = MDI::spatial_weights(p.field, p.sigma_c);
-        MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, s.sigma_s, w);
+        MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, p.sigma_s, w);
       });
       stage("normal filtering", [&] {
-        MDI::iterate_local(p.field, spatial, w, s.sigma_s, s.normal_iterations, false, normals, MDI::Progress{});
+        MDI::iterate_local(p.field, spatial, w, p.sigma_s, s.normal_iterations,
+                           s.recompute_weights, normals, MDI::Progress{});
       });
     }
     else
@@ -130,7 +133,7 @@ int main(int argc, char** argv)
       MDI::Global_weights g;
       MD::Eigen_conjugate_gradient_traits solver;
       MD::Eigen_conjugate_gradient_traits::Matrix P(static_cast<int>(p.field.normals.size()));
-      stage("weights", [&] { g = MDI::global_weights(p.field, s.sigma_s, p.sigma_c); });
+      stage("weights", [&] { g = MDI::global_weights(p.field, p.sigma_s, p.sigma_c); });
       stage("assembly", [&] {
         MDI::assemble_global_matrix(p.field.neighbors, g, s.lambda, P);
         P.eigen_object(); // Eigen builds the matrix from its triplets on first use

@@ -18,7 +18,7 @@ endfunction()
 add_denoising_test_program(test_denoising)
 add_denoising_cases(test_denoising
   shipped_fandisk_improves public_pairs_improve open_boundary_and_constrained_vertices_stay
-  lambda_one_returns_input_normals face_area_map_is_used zero_iterations_change_nothing cancel_leaves_mesh_unchanged
+  lambda_one_returns_input_normals face_area_map_is_used automatic_sigmas zero_iterations_change_nothing cancel_leaves_mesh_unchanged
   bad_parameters_are_rejected noise_is_seeded noise_kinds metrics_on_hand_computed_cases)
 
 add_denoising_test_program(test_mesh_types)
@@ -61,9 +61,11 @@ if(TARGET bilateral_denoise)
     add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   endfunction()
 
-  add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*\\[0.3\\].*--lambda L.*\\[0.07\\]")
+  add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*automatic.*--lambda L.*\\[0.01\\].*--fixed-weights")
   add_cli_test(local 0 ARGS ${noisy} ${cli_dir}/local.off OUTPUT ${cli_dir}/local.off EXPECT_OUTPUT ON
-               STDOUT "12946 faces.*local \\(Scheme I\\).*sigma_c=[0-9.e-]+ \\(automatic\\).*normal filter [0-9.]+ s")
+               STDOUT "12946 faces.*local \\(Scheme I\\).*sigma_s=[0-9.]+ \\(automatic\\) sigma_c=[0-9.e-]+ \\(automatic\\).*recompute_weights=yes.*normal filter [0-9.]+ s")
+  add_cli_test(fixed_weights 0 ARGS ${noisy} ${cli_dir}/fixed.off --fixed-weights --sigma-s 0.3
+               OUTPUT ${cli_dir}/fixed.off EXPECT_OUTPUT ON STDOUT "sigma_s=0.3 sigma_c.*recompute_weights=no")
   add_cli_test(global_obj 0 ARGS ${noisy} ${cli_dir}/global.obj --scheme global --lambda 0.01 --sigma-s 0.35
                OUTPUT ${cli_dir}/global.obj EXPECT_OUTPUT ON STDOUT "global \\(Scheme II\\).*lambda=0.01")
   add_cli_test(edge_recompute_ply 0 ARGS ${noisy} ${cli_dir}/edge.ply --neighborhood edge --recompute-weights

@@ -94,12 +94,12 @@ void check_improves(const std::string& name, const Mesh& noisy, const Mesh& trut
   CHECK(after.angle < angle_factor * before.angle);
 }
 
-// With the defaults (the paper's fandisk settings, made for 0.1 mel noise) both schemes must
-// help; with settings for this noise level (0.3-0.4 mel) they must cut the errors by more than half.
+// At 0.3-0.4 mel of noise, both schemes must cut both errors below 40%, with the defaults and
+// with settings of the paper's range for this noise level.
 void check_noisy_pair(const std::string& name, const Mesh& noisy, const Mesh& truth)
 {
-  check_improves(name + " defaults", noisy, truth, params::default_values(), MD::Scheme::local, 0.9, 0.9);
-  check_improves(name + " defaults", noisy, truth, params::default_values(), MD::Scheme::global, 0.9, 0.9);
+  check_improves(name + " defaults", noisy, truth, params::default_values(), MD::Scheme::local, 0.4, 0.4);
+  check_improves(name + " defaults", noisy, truth, params::default_values(), MD::Scheme::global, 0.4, 0.4);
   check_improves(name + " sigma_s=0.35 K=20 recomputed", noisy, truth,
                  params::sigma_s(0.35).number_of_iterations(20).recompute_weights(true),
                  MD::Scheme::local, 0.4, 0.4);
@@ -216,8 +216,9 @@ TEST_CASE(face_area_map_is_used)
     auto run = [&](auto normals, auto np) {
       if(scheme == MD::Scheme::local)
         CHECK(MD::filter_face_normals_local(m, normals, np));
-      else
-        CHECK(MD::filter_face_normals_global(m, normals, np));
+      else // a tight tolerance, so that rounding in the areas does not change the CG iterations
+        CHECK(MD::filter_face_normals_global(
+          m, normals, np.sparse_linear_solver(MD::Eigen_conjugate_gradient_traits(1e-13))));
     };
     run(own, params::default_values());
     run(given, params::face_area_map(area));
@@ -229,9 +230,41 @@ TEST_CASE(face_area_map_is_used)
       d_uniform = std::max(d_uniform, std::sqrt((own[f] - uniform[f]).squared_length()));
     }
     std::cout << "  scheme " << int(scheme) << ": own vs given areas " << d_given << ", vs uniform " << d_uniform << std::endl;
-    CHECK(d_given < 1e-9);    // the same areas give the same normals (CG rounding aside)
+    CHECK(d_given < 1e-9);    // the same areas give the same normals
     CHECK(d_uniform > 1e-6);  // other areas give other normals
   }
+  return 0;
+}
+
+TEST_CASE(automatic_sigmas)
+{
+  // a flat grid: all normals agree, so sigma_s takes its floor, and sigma_c is a centroid spacing
+  Mesh grid;
+  CGAL::make_grid(10, 10, grid, true);
+  const MD::Automatic_sigmas flat = MD::automatic_sigmas(grid);
+  CHECK(std::abs(flat.sigma_s - 0.2) < 1e-15);
+  CHECK(flat.sigma_c > 0 && flat.sigma_c < MD::mean_edge_length(grid));
+
+  // noisier normals, wider range Gaussian, within the paper's [0.2, 0.6]
+  Mesh m = load(shipped + "/fandisk.off"), mild = m, strong = m;
+  MD::add_gaussian_noise(mild, 0.1, 5);
+  MD::add_gaussian_noise(strong, 0.5, 5);
+  const double clean_s = MD::automatic_sigmas(m).sigma_s, mild_s = MD::automatic_sigmas(mild).sigma_s,
+               strong_s = MD::automatic_sigmas(strong).sigma_s;
+  std::cout << "  automatic sigma_s: clean " << clean_s << ", 0.1 mel noise " << mild_s
+            << ", 0.5 mel noise " << strong_s << std::endl;
+  CHECK(clean_s < mild_s && mild_s < strong_s);
+  CHECK(clean_s >= 0.2 && strong_s <= 0.6);
+
+  // omitting sigma_s and sigma_c is passing the automatic values
+  const MD::Automatic_sigmas a = MD::automatic_sigmas(mild);
+  Mesh r1 = mild, r2 = mild;
+  CHECK(MD::denoise_mesh(r1));
+  CHECK(MD::denoise_mesh(r2, params::sigma_s(a.sigma_s).sigma_c(a.sigma_c)));
+  bool same = true;
+  for(auto v : vertices(r1))
+    same = same && r1.point(v) == r2.point(v);
+  CHECK(same);
   return 0;
 }
 

@@ -30,13 +30,12 @@ struct Options
 {
   std::string input, output;
   MD::Scheme scheme = MD::Scheme::local;
-  double sigma_s = MD::internal::default_sigma_s;
-  std::optional<double> sigma_c;
+  std::optional<double> sigma_s, sigma_c;
   long normal_iterations = MD::internal::default_normal_iterations;
   long vertex_iterations = MD::internal::default_vertex_iterations;
   double lambda = MD::internal::default_lambda;
   MD::Face_neighborhood neighborhood = MD::internal::default_neighborhood;
-  bool recompute_weights = false;
+  bool recompute_weights = MD::internal::default_recompute_weights;
 };
 
 void print_help(std::ostream& os)
@@ -48,14 +47,17 @@ void print_help(std::ostream& os)
         "\nOptions (default in brackets):\n"
         "  --scheme local|global     normal filter: iterative (Scheme I) or one global solve\n"
         "                            (Scheme II) [local]\n"
-        "  --sigma-s S               range width on normal differences, > 0 [" << d.sigma_s << "]\n"
+        "  --sigma-s S               range width on normal differences, > 0\n"
+        "                            [automatic: 0.8 x mean normal difference of edge-adjacent\n"
+        "                            faces + 0.1, clamped to [0.2, 0.6]]\n"
         "  --sigma-c C               spatial width, in mesh units, > 0\n"
-        "                            [mean centroid distance of edge-adjacent faces]\n"
+        "                            [automatic: mean centroid distance of edge-adjacent faces]\n"
         "  --normal-iterations K     normal iterations of the local scheme [" << d.normal_iterations << "]\n"
         "  --vertex-iterations T     vertex update iterations [" << d.vertex_iterations << "]\n"
         "  --lambda L                data weight of the global scheme, in (0, 1] [" << d.lambda << "]\n"
         "  --neighborhood vertex|edge  faces sharing a vertex or an edge [vertex]\n"
-        "  --recompute-weights       recompute the range weights every iteration [off]\n"
+        "  --recompute-weights       recompute the range weights every iteration [on]\n"
+        "  --fixed-weights           measure the range weights once, on the input (the paper)\n"
         "  -h, --help                show this help\n"
         "\nExit status: 0 success, 1 bad input or failed run, 2 usage error.\n"
         "The output is written to a temporary file and renamed, so a failed run writes nothing.\n";
@@ -84,9 +86,9 @@ long parse_long(const std::string& flag, const std::string& s)
   return v;
 }
 
-auto parameters_of(const Options& o, double sigma_c)
+auto parameters_of(const Options& o, double sigma_s, double sigma_c)
 {
-  return MD::parameters::sigma_s(o.sigma_s)
+  return MD::parameters::sigma_s(sigma_s)
     .sigma_c(sigma_c)
     .face_neighborhood(o.neighborhood)
     .number_of_iterations(o.normal_iterations)
@@ -130,6 +132,7 @@ std::optional<Options> parse(int argc, char** argv)
       else throw Usage_error("--neighborhood expects vertex or edge, got '" + v + "'");
     }
     else if(a == "--recompute-weights") o.recompute_weights = true;
+    else if(a == "--fixed-weights") o.recompute_weights = false;
     else if(a.size() > 1 && a[0] == '-')
       throw Usage_error("unknown option " + a);
     else
@@ -142,7 +145,7 @@ std::optional<Options> parse(int argc, char** argv)
   o.output = positional[1];
   try
   {
-    MD::internal::read_settings(parameters_of(o, o.sigma_c.value_or(1.0)));
+    MD::internal::read_settings(parameters_of(o, o.sigma_s.value_or(1.0), o.sigma_c.value_or(1.0)));
   }
   catch(const std::invalid_argument& e)
   {
@@ -199,12 +202,15 @@ int run(const Options& o)
   }
 
   t = Clock::now();
-  const double sigma_c = o.sigma_c ? *o.sigma_c : MD::automatic_sigma_c(mesh);
+  const MD::Automatic_sigmas automatic = MD::automatic_sigmas(mesh);
+  const double sigma_s = o.sigma_s ? *o.sigma_s : automatic.sigma_s;
+  const double sigma_c = o.sigma_c ? *o.sigma_c : automatic.sigma_c;
   const double t_sigma = seconds_since(t);
   const bool local = o.scheme == MD::Scheme::local;
   std::cout << std::defaultfloat << std::setprecision(6)
             << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)") << "\n"
-            << "parameters sigma_s=" << o.sigma_s << " sigma_c=" << sigma_c
+            << "parameters sigma_s=" << sigma_s << (o.sigma_s ? "" : " (automatic)")
+            << " sigma_c=" << sigma_c
             << (o.sigma_c ? "" : " (automatic)")
             << " neighborhood=" << (o.neighborhood == MD::Face_neighborhood::vertex ? "vertex" : "edge");
   if(local)
@@ -215,7 +221,7 @@ int run(const Options& o)
   std::cout << " vertex_iterations=" << o.vertex_iterations << "\n";
 
   // no two faces share an edge: the spatial term is irrelevant, any width will do
-  const auto common = parameters_of(o, sigma_c > 0 ? sigma_c : 1.0);
+  const auto common = parameters_of(o, sigma_s, sigma_c > 0 ? sigma_c : 1.0);
 
   auto normals = mesh.add_property_map<Mesh::Face_index, Kernel::Vector_3>("f:filtered_normal").first;
   t = Clock::now();
@@ -251,7 +257,7 @@ int run(const Options& o)
   const double t_write = seconds_since(t);
 
   std::cout << std::fixed << std::setprecision(3)
-            << "time       read " << t_read << " s, sigma_c " << t_sigma << " s, normal filter "
+            << "time       read " << t_read << " s, automatic sigmas " << t_sigma << " s, normal filter "
             << t_normals << " s, vertex update " << t_vertices << " s, write " << t_write
             << " s\n"
             << "output     " << o.output << "\n";

@@ -58,7 +58,7 @@ bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::defa
   std::vector<internal::Vec3> normals;
   if(s.scheme == Scheme::local)
   {
-    if(!internal::filter_normals_local(p.field, s.sigma_s, p.sigma_c, s.normal_iterations,
+    if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
                                        s.recompute_weights, normals,
                                        internal::Progress{&p.callback, 0.0, normal_share}))
       return false;
@@ -66,7 +66,7 @@ bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::defa
   else
   {
     auto solver = internal::choose_solver(np);
-    internal::filter_normals_global(p.field, s.sigma_s, p.sigma_c, s.lambda, solver, normals);
+    internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, solver, normals);
   }
 
   std::vector<internal::Vec3> x = p.mesh.points;

@@ -38,26 +38,41 @@ auto choose_solver(const NamedParameters& np)
 
 } // namespace internal
 
+/// \ingroup PkgMeshDenoisingRef
+/// The widths that the filters use when none is given, measured on the input mesh.
+struct Automatic_sigmas
+{
+  /// \f$ \sigma_s = \min(0.6, \max(0.2, 0.8\,\bar d + 0.1)) \f$, where \f$ \bar d \f$ is the mean
+  /// of \f$ \|n_i - n_j\| \f$ over the pairs of faces sharing an edge: the noisier the normals,
+  /// the wider the range Gaussian. Chosen with the benchmark suite (doc/results.md).
+  double sigma_s = 0;
+  /// \f$ \sigma_c \f$: the mean distance between the centroids of the pairs of faces sharing
+  /// an edge (Zheng et al., Sec. 3); 0 if no two faces share an edge.
+  double sigma_c = 0;
+};
+
 /*!
   \ingroup PkgMeshDenoisingRef
 
-  Returns the spatial scale \f$ \sigma_c \f$ that the filters use when none is given: the mean
-  distance between the centroids of the pairs of faces that share an edge (Zheng et al., Sec. 3).
-  Returns 0 if no two faces share an edge.
+  Returns the \f$ \sigma_s \f$ and \f$ \sigma_c \f$ that `filter_face_normals_local()`,
+  `filter_face_normals_global()` and `denoise_mesh()` use for `tm` when the caller gives none.
 
   \tparam TriangleMesh a model of `FaceListGraph`
-  \param tm the mesh. \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`,
-  as for `filter_face_normals_local()`.
+  \param tm the mesh
+  \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`, as for
+         `filter_face_normals_local()`.
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
 */
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
-double automatic_sigma_c(const TriangleMesh& tm,
-                         const NamedParameters& np = parameters::default_values())
+Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
+                                  const NamedParameters& np = parameters::default_values())
 {
   internal::Problem p = internal::read_problem(tm, internal::Settings(), np, false);
   std::vector<internal::Vec3> normals, centroids;
   internal::compute_face_normals_and_centroids(p.mesh, p.mesh.points, normals, centroids, nullptr);
-  return internal::mean_edge_adjacent_centroid_distance(p.mesh, centroids);
+  const internal::Edge_adjacent_statistics e =
+    internal::edge_adjacent_statistics(p.mesh, centroids, normals);
+  return {internal::automatic_sigma_s(e), e.mean_centroid_distance};
 }
 
 /*!
@@ -91,13 +106,14 @@ double automatic_sigma_c(const TriangleMesh& tm,
                             (Eq. 4): the main control. Larger values smooth more and keep fewer
                             features. Typical range 0.2 to 0.6.}
       \cgalParamType{`double`, positive}
-      \cgalParamDefault{0.3}
+      \cgalParamDefault{`automatic_sigmas(tm).sigma_s`, which grows with the noise of the input
+                        normals}
     \cgalParamNEnd
     \cgalParamNBegin{sigma_c}
       \cgalParamDescription{width \f$ \sigma_c \f$ of the spatial Gaussian on the centroid distance
                             (Eq. 5), in the units of the mesh}
       \cgalParamType{`double`, positive}
-      \cgalParamDefault{`automatic_sigma_c(tm)`}
+      \cgalParamDefault{`automatic_sigmas(tm).sigma_c`}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_iterations}
       \cgalParamDescription{number \f$ K \f$ of normal iterations}
@@ -114,9 +130,10 @@ double automatic_sigma_c(const TriangleMesh& tm,
     \cgalParamNBegin{recompute_weights}
       \cgalParamDescription{if `true`, the range weights are measured on the current normals at
                             every iteration; if `false`, once on the input normals (the paper's
-                            choice). Recomputing preserves features better at high noise.}
+                            choice). Recomputing preserves features better, most of all at high
+                            noise, for the same cost per iteration.}
       \cgalParamType{`bool`}
-      \cgalParamDefault{`false`}
+      \cgalParamDefault{`true`}
     \cgalParamNEnd
     \cgalParamNBegin{face_area_map}
       \cgalParamDescription{the sampling weights \f$ S_j \f$}
@@ -158,7 +175,7 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
   const internal::Problem p = internal::read_problem(tm, s, np, true);
   std::vector<internal::Vec3> normals;
   internal::Progress progress{&p.callback};
-  if(!internal::filter_normals_local(p.field, s.sigma_s, p.sigma_c, s.normal_iterations,
+  if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
                                      s.recompute_weights, normals, progress))
     return false;
   internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
@@ -194,7 +211,7 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
       \cgalParamDescription{the weight \f$ \lambda \f$ of the data term. Smaller values smooth
                             more; the paper uses 0.0001 to 0.15.}
       \cgalParamType{`double` in (0, 1]}
-      \cgalParamDefault{0.07}
+      \cgalParamDefault{0.01}
     \cgalParamNEnd
     \cgalParamNBegin{sparse_linear_solver}
       \cgalParamDescription{the solver of the symmetric positive definite system}
@@ -219,7 +236,7 @@ bool filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_norma
   const internal::Problem p = internal::read_problem(tm, s, np, true);
   auto solver = internal::choose_solver(np);
   std::vector<internal::Vec3> normals;
-  internal::filter_normals_global(p.field, s.sigma_s, p.sigma_c, s.lambda, solver, normals);
+  internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, solver, normals);
   if(!internal::Progress{&p.callback}(1.0))
     return false;
   internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,

@@ -40,21 +40,43 @@ struct Progress
   }
 };
 
-// sigma_c when the caller gives none: the mean distance between the centroids of edge-adjacent
-// faces of the input mesh (Section 3). Zero if the mesh has no such pair.
-inline double mean_edge_adjacent_centroid_distance(const Flat_mesh& m,
-                                                   const std::vector<Vec3>& centroids)
+// Means over the pairs of edge-adjacent faces of the input mesh.
+struct Edge_adjacent_statistics
+{
+  double mean_centroid_distance = 0; // sigma_c when the caller gives none (Section 3)
+  double mean_normal_difference = 0; // mean |n_i - n_j|, a measure of the noise
+};
+
+inline Edge_adjacent_statistics edge_adjacent_statistics(const Flat_mesh& m,
+                                                         const std::vector<Vec3>& centroids,
+                                                         const std::vector<Vec3>& normals)
 {
   const Csr edge_neighbors = face_neighbors(m, false);
-  double sum = 0;
+  double distance = 0, difference = 0;
   std::size_t count = 0;
   for(std::size_t i = 0; i < edge_neighbors.rows(); ++i)
     for(Index k = edge_neighbors.begin(i); k < edge_neighbors.end(i); ++k)
     {
-      sum += std::sqrt(squared_length(centroids[i] - centroids[edge_neighbors.items[k]]));
+      const Index j = edge_neighbors.items[k];
+      distance += std::sqrt(squared_length(centroids[i] - centroids[j]));
+      difference += std::sqrt(squared_length(normals[i] - normals[j]));
       ++count;
     }
-  return count == 0 ? 0.0 : sum / double(count);
+  Edge_adjacent_statistics e;
+  if(count > 0)
+  {
+    e.mean_centroid_distance = distance / double(count);
+    e.mean_normal_difference = difference / double(count);
+  }
+  return e;
+}
+
+// sigma_s when the caller gives none: it grows with the noise, measured as the mean normal
+// difference d of edge-adjacent faces, sigma_s = clamp(0.8 d + 0.1, 0.2, 0.6). The rule and its
+// constants come from the benchmark suite (doc/results.md); [0.2, 0.6] is the paper's range.
+inline double automatic_sigma_s(const Edge_adjacent_statistics& e)
+{
+  return std::min(0.6, std::max(0.2, 0.8 * e.mean_normal_difference + 0.1));
 }
 
 // The parts of omega_ij that do not change with the normals: S_j * W_c (Eq. 3 and 5).

@@ -25,18 +25,18 @@ namespace CGAL {
 namespace Mesh_denoising {
 namespace internal {
 
-// Defaults, documented with the public functions and in the README.
-constexpr double default_sigma_s = 0.3;
+// Defaults, chosen with the benchmark suite (doc/results.md) and documented with the public
+// functions and in the README. sigma_s and sigma_c are automatic unless given.
 constexpr unsigned default_normal_iterations = 5;
 constexpr unsigned default_vertex_iterations = 10;
-constexpr double default_lambda = 0.07;
+constexpr double default_lambda = 0.01;
 constexpr Face_neighborhood default_neighborhood = Face_neighborhood::vertex;
-constexpr bool default_recompute_weights = false;
+constexpr bool default_recompute_weights = true;
 constexpr unsigned max_iterations = 100000;
 
 struct Settings
 {
-  double sigma_s = default_sigma_s;
+  double sigma_s = 0; // 0: automatic
   double sigma_c = 0; // 0: automatic
   double lambda = default_lambda;
   Face_neighborhood neighborhood = default_neighborhood;
@@ -70,7 +70,7 @@ Settings read_settings(const NamedParameters& np)
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   Settings s;
-  s.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_s), default_sigma_s);
+  s.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_s), 0.0);
   s.sigma_c = choose_parameter(get_parameter(np, internal_np::sigma_c), 0.0);
   s.lambda = choose_parameter(get_parameter(np, internal_np::lambda), default_lambda);
   s.neighborhood = choose_parameter(get_parameter(np, internal_np::face_neighborhood),
@@ -87,7 +87,9 @@ Settings read_settings(const NamedParameters& np)
                                          default_recompute_weights);
   s.scheme = choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local);
 
-  if(!(s.sigma_s > 0) || !std::isfinite(s.sigma_s))
+  const bool sigma_s_given =
+    !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::sigma_s_t>::value;
+  if(sigma_s_given && (!(s.sigma_s > 0) || !std::isfinite(s.sigma_s)))
     bad_parameter("sigma_s", "must be positive and finite", s.sigma_s);
   const bool sigma_c_given =
     !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::sigma_c_t>::value;
@@ -113,7 +115,8 @@ struct Problem
 {
   Flat_mesh mesh;
   Normal_field field;
-  double sigma_c = 0; // the value used: the caller's, or the automatic one
+  double sigma_s = 0; // the values used: the caller's, or the automatic ones
+  double sigma_c = 0;
   std::function<bool(double)> callback;
 };
 
@@ -155,7 +158,17 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
     }
   }
   f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex);
-  p.sigma_c = s.sigma_c > 0 ? s.sigma_c : mean_edge_adjacent_centroid_distance(p.mesh, f.centroids);
+  if(!(s.sigma_s > 0 && s.sigma_c > 0))
+  {
+    const Edge_adjacent_statistics e = edge_adjacent_statistics(p.mesh, f.centroids, f.normals);
+    p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(e);
+    p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
+  }
+  else
+  {
+    p.sigma_s = s.sigma_s;
+    p.sigma_c = s.sigma_c;
+  }
   if(!(p.sigma_c > 0))
     p.sigma_c = 1; // no two faces share an edge: the spatial term is irrelevant
   return p;
