@@ -350,6 +350,72 @@ TEST_CASE(bad_parameters_are_rejected)
   return 0;
 }
 
+TEST_CASE(degenerate_and_small_inputs)
+{
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+  {
+    // an empty mesh: nothing to do, nothing thrown
+    Mesh empty;
+    CHECK(MD::denoise_mesh(empty, params::scheme(scheme)));
+
+    // a single triangle: it has no neighbour, keeps its normal, and its vertices are on the border
+    Mesh one;
+    one.add_face(one.add_vertex(Point(0, 0, 0)), one.add_vertex(Point(1, 0, 0)), one.add_vertex(Point(0, 1, 0)));
+    const Mesh one_before = one;
+    CHECK(MD::denoise_mesh(one, params::scheme(scheme)));
+    bool same = true;
+    for(auto v : vertices(one))
+      same = same && one.point(v) == one_before.point(v);
+    CHECK(same);
+
+    // zero-area and needle faces, and an isolated vertex, in a noisy mesh: no NaN anywhere
+    Mesh m = load(shipped + "/fandisk_noisy.off");
+    auto h = halfedge(*faces(m).begin(), m);
+    m.point(target(h, m)) = m.point(source(h, m));                  // two faces become needles/degenerate
+    auto h2 = halfedge(*std::next(faces(m).begin(), 100), m);
+    m.point(target(next(h2, m), m)) = CGAL::midpoint(m.point(source(h2, m)), m.point(target(h2, m))); // zero area
+    const auto isolated = m.add_vertex(Point(1, 2, 3));
+    auto normals = m.add_property_map<Mesh::Face_index, Vector>("f:n").first;
+    CHECK(MD::denoise_mesh(m, params::scheme(scheme).face_normal_map(normals)));
+    CHECK(all_finite(m));
+    CHECK(m.point(isolated) == Point(1, 2, 3));
+    bool finite_normals = true;
+    for(auto f : faces(m))
+      finite_normals = finite_normals && std::isfinite(normals[f].squared_length());
+    CHECK(finite_normals);
+  }
+  return 0;
+}
+
+TEST_CASE(result_scales_with_the_input)
+{
+  // denoising commutes with scaling: the automatic widths follow the scale
+  const Mesh m = load(shipped + "/fandisk_noisy.off");
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+  {
+    Mesh unit = m;
+    CHECK(MD::denoise_mesh(unit, params::scheme(scheme)));
+    for(double scale : {1e-8, 1e8})
+    {
+      Mesh scaled = m;
+      for(auto v : vertices(scaled))
+        scaled.point(v) = Point(scale * m.point(v).x(), scale * m.point(v).y(), scale * m.point(v).z());
+      CHECK(MD::denoise_mesh(scaled, params::scheme(scheme)));
+      double worst = 0, extent = 0;
+      for(auto v : vertices(scaled))
+      {
+        const Point& p = scaled.point(v);
+        const Point q(p.x() / scale, p.y() / scale, p.z() / scale);
+        worst = std::max(worst, std::sqrt(CGAL::squared_distance(q, unit.point(v))));
+        extent = std::max(extent, std::sqrt(CGAL::squared_distance(unit.point(v), Point(0, 0, 0))));
+      }
+      std::cout << "  scale " << scale << ": max deviation / extent " << worst / extent << std::endl;
+      CHECK(worst / extent < 1e-6);
+    }
+  }
+  return 0;
+}
+
 TEST_CASE(noise_is_seeded)
 {
   Mesh a = load(shipped + "/fandisk.off"), b = a, c = a;
