@@ -1,7 +1,8 @@
 // Denoises a noisy mesh and compares it with its clean version (same vertices and faces):
-//   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S (0.35)] [--normal-iterations K]
+//   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S (automatic)] [--normal-iterations K]
 //                [--vertex-iterations T] [--lambda L] [--neighborhood vertex|edge]
-//                [--recompute-weights | --fixed-weights] [--solver cg|ldlt] [--repeat N]
+//                [--recompute-weights | --fixed-weights] [--prevent-inversions]
+//                [--solver cg|ldlt] [--repeat N]
 // Prints one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
 // time of the library call (no I/O) over N runs.
 #include <CGAL/Eigen_solver_traits.h>
@@ -40,10 +41,10 @@ int main(int argc, char** argv)
     return 1;
   }
   std::string scheme = "local", neighborhood = "vertex", solver = "cg";
-  double sigma_s = 0.35, lambda = MD::internal::default_lambda;
+  double sigma_s = 0, lambda = MD::internal::default_lambda; // sigma_s 0: automatic
   int K = MD::internal::default_normal_iterations, T = MD::internal::default_vertex_iterations;
   int repeat = 1;
-  bool recompute = MD::internal::default_recompute_weights;
+  bool recompute = MD::internal::default_recompute_weights, prevent = false;
   for(int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -56,15 +57,19 @@ int main(int argc, char** argv)
     else if(a == "--neighborhood") neighborhood = next();
     else if(a == "--recompute-weights") recompute = true;
     else if(a == "--fixed-weights") recompute = false;
+    else if(a == "--prevent-inversions") prevent = true;
     else if(a == "--solver") solver = next();
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
+  if(sigma_s <= 0)
+    sigma_s = MD::automatic_sigmas(noisy).sigma_s;
   const auto np = MD::parameters::sigma_s(sigma_s)
                     .number_of_iterations(K)
                     .number_of_vertex_iterations(T)
                     .lambda(lambda)
                     .recompute_weights(recompute)
+                    .prevent_face_inversions(prevent)
                     .face_neighborhood(neighborhood == "edge" ? MD::Face_neighborhood::edge
                                                               : MD::Face_neighborhood::vertex)
                     .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
@@ -84,11 +89,11 @@ int main(int argc, char** argv)
   const double mel = MD::mean_edge_length(clean);
   const MD::Normal_error before = MD::normal_error<Kernel>(noisy, clean);
   const MD::Normal_error after = MD::normal_error<Kernel>(m, clean);
-  std::printf("%s faces=%zu scheme=%s solver=%s sigma_s=%g K=%d T=%d lambda=%g nb=%s recompute=%d: "
+  std::printf("%s faces=%zu scheme=%s solver=%s sigma_s=%g K=%d T=%d lambda=%g nb=%s recompute=%d prevent=%d: "
               "E_v/mel %.4f -> %.4f, MSAE %.5f -> %.5f, angle %.2f -> %.2f deg, flips %zu -> %zu, "
               "time %.3f s\n",
               argv[1], num_faces(m), scheme.c_str(), solver.c_str(), sigma_s, K, T, lambda,
-              neighborhood.c_str(), int(recompute), MD::vertex_error<Kernel>(noisy, clean) / mel,
+              neighborhood.c_str(), int(recompute), int(prevent), MD::vertex_error<Kernel>(noisy, clean) / mel,
               MD::vertex_error<Kernel>(m, clean) / mel, before.msae, after.msae, before.mean_angle,
               after.mean_angle, before.flipped, after.flipped, times[times.size() / 2]);
   return 0;

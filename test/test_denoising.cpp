@@ -416,6 +416,49 @@ TEST_CASE(result_scales_with_the_input)
   return 0;
 }
 
+TEST_CASE(inversion_guard)
+{
+  // target normals drawn at random make the plain update invert faces; the guard must not
+  Mesh m = load(shipped + "/fandisk.off");
+  auto goal = m.add_property_map<Mesh::Face_index, Vector>("f:t").first;
+  MD::internal::Portable_normal g(9);
+  for(auto f : faces(m))
+  {
+    Vector n(g(), g(), g());
+    goal[f] = n / std::sqrt(n.squared_length());
+  }
+  auto inverted = [&](const Mesh& a, const Mesh& b) {
+    std::size_t count = 0;
+    for(auto f : faces(a))
+    {
+      const auto h = halfedge(f, a);
+      auto normal = [&](const Mesh& x) {
+        return CGAL::cross_product(x.point(target(h, x)) - x.point(source(h, x)),
+                                   x.point(target(next(h, x), x)) - x.point(source(h, x)));
+      };
+      count += normal(a) * normal(b) <= 0 ? 1 : 0;
+    }
+    return count;
+  };
+  // one step at a time, counting the faces each step inverts
+  Mesh plain = m, guarded = m;
+  std::size_t plain_inv = 0, guarded_inv = 0;
+  for(int step = 0; step < 30; ++step)
+  {
+    const Mesh p0 = plain, g0 = guarded;
+    CHECK(MD::update_vertex_positions(plain, goal, params::number_of_vertex_iterations(1)));
+    CHECK(MD::update_vertex_positions(guarded, goal, params::number_of_vertex_iterations(1)
+                                                        .prevent_face_inversions(true)));
+    plain_inv += inverted(p0, plain);
+    guarded_inv += inverted(g0, guarded);
+  }
+  std::cout << "  faces inverted over 30 steps: plain " << plain_inv << ", guarded " << guarded_inv << std::endl;
+  CHECK(plain_inv > 0);
+  CHECK(guarded_inv == 0);
+  CHECK(all_finite(guarded));
+  return 0;
+}
+
 TEST_CASE(noise_is_seeded)
 {
   Mesh a = load(shipped + "/fandisk.off"), b = a, c = a;

@@ -71,7 +71,8 @@ bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::defa
 
   std::vector<internal::Vec3> x = p.mesh.points;
   if(!internal::update_vertices(p.mesh, normals, s.vertex_iterations, x,
-                                internal::Progress{&p.callback, normal_share, 1.0 - normal_share}))
+                                internal::Progress{&p.callback, normal_share, 1.0 - normal_share},
+                                s.prevent_face_inversions))
     return false;
 
   internal::write_points(tm, x, np);

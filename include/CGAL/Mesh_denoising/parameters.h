@@ -36,7 +36,8 @@ namespace internal_np {
     number_of_vertex_iterations)                                               \
   X(recompute_weights_t, recompute_weights, recompute_weights)                 \
   X(face_area_t, face_area, face_area_map)                                     \
-  X(scheme_t, scheme, scheme)
+  X(scheme_t, scheme, scheme)                                                  \
+  X(prevent_face_inversions_t, prevent_face_inversions, prevent_face_inversions)
 
 #define CGAL_MESH_DENOISING_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_DECLARE_TAG)

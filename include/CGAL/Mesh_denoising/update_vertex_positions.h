@@ -36,6 +36,13 @@ namespace Mesh_denoising {
       \cgalParamType{an integer from 0 to 100000}
       \cgalParamDefault{10}
     \cgalParamNEnd
+    \cgalParamNBegin{prevent_face_inversions}
+      \cgalParamDescription{if `true`, no iteration inverts a face: where a step would turn a
+                            face's normal by more than 90 degrees, the steps of its vertices are
+                            halved (up to 8 times), then cancelled}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false`}
+    \cgalParamNEnd
     \cgalParamNBegin{vertex_is_constrained_map}
       \cgalParamDescription{vertices that must not move, in addition to the boundary vertices}
       \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `bool`}
@@ -73,7 +80,7 @@ bool update_vertex_positions(TriangleMesh& tm, FaceNormalMap face_normals,
   internal::read_face_normals(tm, face_normals, np, normals);
   std::vector<internal::Vec3> x = p.mesh.points;
   if(!internal::update_vertices(p.mesh, normals, s.vertex_iterations, x,
-                                internal::Progress{&p.callback}))
+                                internal::Progress{&p.callback}, s.prevent_face_inversions))
     return false;
   internal::write_points(tm, x, np);
   return true;

@@ -280,14 +280,52 @@ void filter_normals_global(const Normal_field& field, double sigma_s, double sig
   solve_global(field, g, lambda, solver, P, out);
 }
 
+// Scales down the steps of the vertices of faces that the step would invert (turn their normal
+// by more than 90 degrees): halved, up to 8 times, then zeroed until no face inverts. A face of
+// zero area before the step cannot invert.
+inline void limit_steps(const Flat_mesh& m, const std::vector<Vec3>& x, std::vector<Vec3>& step)
+{
+  const std::size_t nv = m.number_of_vertices();
+  std::vector<double> scale(nv, 1.0);
+  std::vector<char> marked(nv, 0);
+  auto inverted = [&](const std::array<Index, 3>& t) {
+    const Vec3 before = cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]);
+    auto moved = [&](Index v) { return x[v] + scale[v] * step[v]; };
+    const Vec3 after = cross(moved(t[1]) - moved(t[0]), moved(t[2]) - moved(t[0]));
+    return squared_length(before) > 0 && dot(before, after) <= 0;
+  };
+  for(int round = 0;; ++round)
+  {
+    bool any = false;
+    std::fill(marked.begin(), marked.end(), 0);
+    for(const auto& t : m.faces)
+      if(inverted(t))
+      {
+        any = true;
+        for(Index v : t)
+          if(!marked[v])
+          {
+            marked[v] = 1;
+            scale[v] = round < 8 ? 0.5 * scale[v] : 0.0;
+          }
+      }
+    if(!any)
+      break;
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+    step[v] = scale[v] * step[v];
+}
+
 // Vertex updating of Sun et al. 2007 (Eq. 8 there): T Jacobi iterations of
 // x_v <- x_v + 1/|F(v)| sum_{j in F(v)} n_j (n_j . (c_j - x_v)), with the centroids c_j of the
-// current positions. Fixed vertices do not move. Returns false if cancelled.
+// current positions. Fixed vertices do not move. With `prevent_inversions`, no iteration
+// inverts a face (see limit_steps). Returns false if cancelled.
 inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
-                            unsigned iterations, std::vector<Vec3>& x, const Progress& progress)
+                            unsigned iterations, std::vector<Vec3>& x, const Progress& progress,
+                            bool prevent_inversions = false)
 {
-  const std::size_t nf = m.number_of_faces();
-  std::vector<Vec3> centroids(nf);
+  const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
+  std::vector<Vec3> centroids(nf), step(nv);
   for(unsigned it = 0; it < iterations; ++it)
   {
     for(std::size_t f = 0; f < nf; ++f)
@@ -295,19 +333,25 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
       const auto& t = m.faces[f];
       centroids[f] = (1.0 / 3.0) * (x[t[0]] + x[t[1]] + x[t[2]]);
     }
-    for(std::size_t v = 0; v < m.number_of_vertices(); ++v)
+    for(std::size_t v = 0; v < nv; ++v)
     {
       const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
-      if(m.is_fixed[v] || b == e)
-        continue;
       Vec3 d;
-      for(Index k = b; k < e; ++k)
+      if(!m.is_fixed[v] && b != e)
       {
-        const Index f = m.vertex_faces.items[k];
-        d += dot(normals[f], centroids[f] - x[v]) * normals[f];
+        for(Index k = b; k < e; ++k)
+        {
+          const Index f = m.vertex_faces.items[k];
+          d += dot(normals[f], centroids[f] - x[v]) * normals[f];
+        }
+        d = (1.0 / double(e - b)) * d;
       }
-      x[v] += (1.0 / double(e - b)) * d;
+      step[v] = d;
     }
+    if(prevent_inversions)
+      limit_steps(m, x, step);
+    for(std::size_t v = 0; v < nv; ++v)
+      x[v] += step[v];
     if(!progress(double(it + 1) / double(iterations)))
       return false;
   }

@@ -32,6 +32,7 @@ constexpr unsigned default_vertex_iterations = 10;
 constexpr double default_lambda = 0.01;
 constexpr Face_neighborhood default_neighborhood = Face_neighborhood::vertex;
 constexpr bool default_recompute_weights = true;
+constexpr bool default_prevent_face_inversions = false;
 constexpr unsigned max_iterations = 100000;
 
 struct Settings
@@ -44,6 +45,7 @@ struct Settings
   unsigned vertex_iterations = default_vertex_iterations;
   bool recompute_weights = default_recompute_weights;
   Scheme scheme = Scheme::local;
+  bool prevent_face_inversions = default_prevent_face_inversions;
 };
 
 [[noreturn]] inline void bad_parameter(const std::string& name, const std::string& what, double value)
@@ -86,6 +88,8 @@ Settings read_settings(const NamedParameters& np)
   s.recompute_weights = choose_parameter(get_parameter(np, internal_np::recompute_weights),
                                          default_recompute_weights);
   s.scheme = choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local);
+  s.prevent_face_inversions = choose_parameter(
+    get_parameter(np, internal_np::prevent_face_inversions), default_prevent_face_inversions);
 
   const bool sigma_s_given =
     !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::sigma_s_t>::value;
