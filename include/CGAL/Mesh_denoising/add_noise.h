@@ -131,12 +131,12 @@ void add_noise(TriangleMesh& tm, Noise noise, double level, std::uint64_t seed,
   using Point = typename boost::property_traits<std::remove_const_t<decltype(vpm)>>::value_type;
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   const double sigma = level * mean_edge_length(tm, np);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
 
   // area-weighted vertex normals of the input, before any vertex moves
   std::vector<std::array<double, 3>> normal;
   if(noise != Noise::gaussian)
   {
-    const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
     normal.assign(num_vertices(tm), {0, 0, 0});
     std::vector<std::array<double, 3>> p;
     std::vector<vertex_descriptor> around;
@@ -172,7 +172,6 @@ void add_noise(TriangleMesh& tm, Noise noise, double level, std::uint64_t seed,
   }
 
   internal::Portable_normal gauss(seed);
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   for(auto v : vertices(tm))
   {
     double d[3] = {0, 0, 0};

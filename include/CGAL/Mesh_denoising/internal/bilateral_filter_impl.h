@@ -47,17 +47,20 @@ struct Edge_adjacent_statistics
   double mean_normal_difference = 0; // mean |n_i - n_j|, a measure of the noise
 };
 
+// `edge_neighbors`, if given, is face_neighbors(m, false), already computed by the caller.
 inline Edge_adjacent_statistics edge_adjacent_statistics(const Flat_mesh& m,
                                                          const std::vector<Vec3>& centroids,
-                                                         const std::vector<Vec3>& normals)
+                                                         const std::vector<Vec3>& normals,
+                                                         const Csr* edge_neighbors = nullptr)
 {
-  const Csr edge_neighbors = face_neighbors(m, false);
+  const Csr own = edge_neighbors ? Csr() : face_neighbors(m, false);
+  const Csr& nb = edge_neighbors ? *edge_neighbors : own;
   double distance = 0, difference = 0;
   std::size_t count = 0;
-  for(std::size_t i = 0; i < edge_neighbors.rows(); ++i)
-    for(Index k = edge_neighbors.begin(i); k < edge_neighbors.end(i); ++k)
+  for(std::size_t i = 0; i < nb.rows(); ++i)
+    for(Index k = nb.begin(i); k < nb.end(i); ++k)
     {
-      const Index j = edge_neighbors.items[k];
+      const Index j = nb.items[k];
       distance += std::sqrt(squared_length(centroids[i] - centroids[j]));
       difference += std::sqrt(squared_length(normals[i] - normals[j]));
       ++count;

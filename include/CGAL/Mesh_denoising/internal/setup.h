@@ -164,7 +164,9 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex);
   if(!(s.sigma_s > 0 && s.sigma_c > 0))
   {
-    const Edge_adjacent_statistics e = edge_adjacent_statistics(p.mesh, f.centroids, f.normals);
+    const Edge_adjacent_statistics e = edge_adjacent_statistics(
+      p.mesh, f.centroids, f.normals,
+      s.neighborhood == Face_neighborhood::edge ? &f.neighbors : nullptr);
     p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(e);
     p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
   }
