@@ -4,7 +4,8 @@ function(add_denoising_test_program name)
   target_link_libraries(${name} PRIVATE Mesh_denoising::Mesh_denoising)
   target_compile_definitions(${name} PRIVATE
     MESH_DENOISING_DATA_DIR="${MESH_DENOISING_DATA_DIR}"
-    MESH_DENOISING_SHARED_DATA_DIR="${MESH_DENOISING_SHARED_DATA_DIR}")
+    MESH_DENOISING_SHARED_DATA_DIR="${MESH_DENOISING_SHARED_DATA_DIR}"
+    MESH_DENOISING_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 endfunction()
 
 # One CTest entry per case, so that a case that needs ../shared is reported as skipped alone.
@@ -20,6 +21,10 @@ add_denoising_cases(test_denoising
   shipped_fandisk_improves public_pairs_improve open_boundary_and_constrained_vertices_stay
   lambda_one_returns_input_normals face_area_map_is_used automatic_sigmas zero_iterations_change_nothing cancel_leaves_mesh_unchanged
   bad_parameters_are_rejected degenerate_and_small_inputs result_scales_with_the_input inversion_guard noise_is_seeded noise_kinds metrics_on_hand_computed_cases)
+
+add_denoising_test_program(test_inputs)
+add_denoising_cases(test_inputs
+  reader_repairs_what_it_can reader_rejects_what_it_cannot_use holes_components_seams_and_pinched_vertices)
 
 add_denoising_test_program(test_mesh_types)
 if(MESH_DENOISING_WITH_OPENMESH)
@@ -84,6 +89,11 @@ if(TARGET bilateral_denoise)
   add_cli_test(garbage_input 1 ARGS ${cli_dir}/garbage_in.off ${cli_dir}/garbage.off
                PREPARE "${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake|${cli_dir}/garbage_in.off"
                OUTPUT ${cli_dir}/garbage.off EXPECT_OUTPUT OFF STDERR "cannot read")
+  add_cli_test(truncated_input 1 ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/truncated.off ${cli_dir}/truncated.off
+               OUTPUT ${cli_dir}/truncated.off EXPECT_OUTPUT OFF STDERR "not a valid OFF file")
+  add_cli_test(repaired_input 0 ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/awkward.off ${cli_dir}/awkward.off
+               OUTPUT ${cli_dir}/awkward.off EXPECT_OUTPUT ON
+               STDOUT "repaired   1 vertices at the position.*repaired   1 faces with fewer than 3.*repaired   1 faces repeating.*repaired   [0-9]+ vertex copies.*repaired   1 faces were reversed.*repaired   1 vertices belong to no face.*repaired   6 polygons.*triangulated")
   add_cli_test(unsupported_format 1 ARGS ${noisy} ${cli_dir}/out.xyz STDERR "unsupported output format")
   add_cli_test(unwritable_output 1 ARGS ${noisy} ${cli_dir}/no/such/dir/out.off STDERR "cannot write")
   add_cli_test(same_path 1 ARGS ${cli_dir}/same.off ${cli_dir}/same.off

@@ -2,16 +2,18 @@
 // Exit codes: 0 success, 1 bad input or failed run, 2 usage error.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
 
+#include "read_input.h"
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -43,7 +45,10 @@ void print_help(std::ostream& os)
   const Options d;
   os << "Usage: bilateral_denoise INPUT OUTPUT [options]\n"
         "Denoise a triangle mesh by bilateral normal filtering (Zheng et al. 2011).\n"
-        "Formats by extension: .off .obj .ply .stl. Polygons are triangulated first.\n"
+        "Formats by extension: .off .obj .ply .stl. The input is repaired where that needs no\n"
+        "guessing, and each repair is reported: coincident vertices are merged, faces with\n"
+        "repeated vertices dropped, non-manifold vertices and edges split, flipped faces turned\n"
+        "to their component's majority orientation, polygons triangulated.\n"
         "\nOptions (default in brackets):\n"
         "  --scheme local|global     normal filter: iterative (Scheme I) or one global solve\n"
         "                            (Scheme II) [local]\n"
@@ -156,10 +161,7 @@ std::optional<Options> parse(int argc, char** argv)
 
 bool supported_extension(const fs::path& p)
 {
-  std::string e = p.extension().string();
-  for(char& c : e)
-    c = char(std::tolower(static_cast<unsigned char>(c)));
-  return e == ".off" || e == ".obj" || e == ".ply" || e == ".stl";
+  return mesh_denoising_cli::format_of(p.string()).has_value();
 }
 
 using Clock = std::chrono::steady_clock;
@@ -185,21 +187,19 @@ int run(const Options& o)
 
   auto t = Clock::now();
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(o.input, mesh, CGAL::parameters::verbose(false)) ||
-     num_faces(mesh) == 0)
-    throw std::invalid_argument("cannot read a polygon mesh from " + o.input);
+  std::ifstream file(o.input, std::ios::binary);
+  if(!file)
+    throw std::invalid_argument("cannot open " + o.input);
+  const mesh_denoising_cli::Read_report report =
+    mesh_denoising_cli::read_triangle_mesh(file, *mesh_denoising_cli::format_of(o.input), o.input, mesh);
   const double t_read = seconds_since(t);
-  std::cout << "input      " << o.input << ": " << num_vertices(mesh) << " vertices, "
-            << num_faces(mesh) << " faces (" << std::fixed << std::setprecision(3) << t_read
-            << " s)\n";
-  if(!CGAL::is_triangle_mesh(mesh))
-  {
-    const std::size_t before = num_faces(mesh);
-    if(!CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
-      throw std::invalid_argument("cannot triangulate the polygons of " + o.input);
-    std::cout << "note       triangulated the polygons: " << before << " -> " << num_faces(mesh)
-              << " faces\n";
-  }
+  std::cout << "input      " << o.input << ": " << report.points << " vertices, " << report.polygons
+            << " faces (" << std::fixed << std::setprecision(3) << t_read << " s)\n";
+  for(const std::string& note : report.notes())
+    std::cout << "repaired   " << note << "\n";
+  if(!report.notes().empty())
+    std::cout << "mesh       " << num_vertices(mesh) << " vertices, " << num_faces(mesh)
+              << " triangles\n";
 
   t = Clock::now();
   const MD::Automatic_sigmas automatic = MD::automatic_sigmas(mesh);

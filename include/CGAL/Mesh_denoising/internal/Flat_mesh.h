@@ -91,7 +91,9 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
     const Index i = static_cast<Index>(get(vim, v));
     const auto& p = get(vpm, v);
     m.points[i] = Vec3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    m.is_fixed[i] = (get(vcm, v) || CGAL::is_border(v, tm)) ? 1 : 0;
+    // an isolated vertex has no halfedge to circulate around; it has no face to follow either
+    const bool isolated = halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge();
+    m.is_fixed[i] = (isolated || get(vcm, v) || CGAL::is_border(v, tm)) ? 1 : 0;
   }
 
   for(auto f : faces(tm))

@@ -1,0 +1,448 @@
+// Awkward inputs: the command-line tool's reader (repairs and errors), and the library on holes,
+// many components, seams of duplicated vertices and pinched vertices.
+#include "check.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/metrics.h>
+
+#include "../examples/cli/read_input.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+namespace MD = CGAL::Mesh_denoising;
+namespace params = CGAL::Mesh_denoising::parameters;
+namespace cli = mesh_denoising_cli;
+
+namespace {
+
+const std::string shipped = MESH_DENOISING_DATA_DIR;
+const std::string test_data = MESH_DENOISING_TEST_DATA_DIR;
+
+struct Soup
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> faces;
+
+  std::string off() const
+  {
+    std::ostringstream s;
+    s << std::setprecision(17) << "OFF\n" << points.size() << " " << faces.size() << " 0\n";
+    for(const Point& p : points)
+      s << p << "\n";
+    for(const auto& f : faces)
+    {
+      s << f.size();
+      for(std::size_t v : f)
+        s << " " << v;
+      s << "\n";
+    }
+    return s.str();
+  }
+};
+
+Soup soup_of(const Mesh& m)
+{
+  Soup s;
+  for(auto v : vertices(m))
+    s.points.push_back(m.point(v));
+  for(auto f : faces(m))
+  {
+    s.faces.emplace_back();
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      s.faces.back().push_back(std::size_t(v));
+  }
+  return s;
+}
+
+std::string file_contents(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+cli::Read_report read(const std::string& text, cli::Format format, Mesh& m)
+{
+  std::istringstream in(text);
+  return cli::read_triangle_mesh(in, format, "input", m);
+}
+
+// The message of the std::invalid_argument that reading `text` throws, or "" if it reads.
+std::string read_error(const std::string& text, cli::Format format = cli::Format::off)
+{
+  Mesh m;
+  try
+  {
+    read(text, format, m);
+  }
+  catch(const std::invalid_argument& e)
+  {
+    CHECK(num_vertices(m) == 0 && num_faces(m) == 0);
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& s, const std::string& part)
+{
+  const bool found = s.find(part) != std::string::npos;
+  if(!found)
+    std::cerr << "  '" << s << "' does not contain '" << part << "'" << std::endl;
+  return found;
+}
+
+// CGAL::is_valid_polygon_mesh, which calls an isolated vertex (no halfedge) invalid although
+// Surface_mesh allows it: checked on a copy without them.
+bool valid_but_for_isolated_vertices(const Mesh& m)
+{
+  Mesh c = m;
+  for(auto v : vertices(c))
+    if(c.halfedge(v) == Mesh::null_halfedge())
+      c.remove_vertex(v);
+  c.collect_garbage();
+  return CGAL::is_valid_polygon_mesh(c, true);
+}
+
+// Isolated vertices count as border: they have no halfedge to circulate around.
+bool on_border(Mesh::Vertex_index v, const Mesh& m)
+{
+  return m.halfedge(v) == Mesh::null_halfedge() || CGAL::is_border(v, m);
+}
+
+bool all_finite(const Mesh& m)
+{
+  for(auto v : vertices(m))
+    if(!std::isfinite(m.point(v).x()) || !std::isfinite(m.point(v).y()) ||
+       !std::isfinite(m.point(v).z()))
+      return false;
+  return true;
+}
+
+// Position after denoising, keyed by position before: compares results across vertex orders.
+std::map<Point, Point> moves(const Mesh& before, const Mesh& after)
+{
+  std::map<Point, Point> r;
+  for(auto v : vertices(before))
+    r[before.point(v)] = after.point(v);
+  return r;
+}
+
+double max_difference(const std::map<Point, Point>& a, const std::map<Point, Point>& b)
+{
+  if(a.size() != b.size())
+    return 1e300;
+  double worst = 0;
+  for(const auto& [p, q] : a)
+  {
+    const auto it = b.find(p);
+    if(it == b.end())
+      return 1e300;
+    worst = std::max(worst, std::sqrt(CGAL::squared_distance(q, it->second)));
+  }
+  return worst;
+}
+
+// A face's normal direction, by its vertex positions, for orientation comparisons.
+std::map<std::array<Point, 3>, int> oriented_faces(const Mesh& m)
+{
+  std::map<std::array<Point, 3>, int> r;
+  for(auto f : faces(m))
+  {
+    std::array<Point, 3> t;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      t[k++] = m.point(v);
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    r[t] = 1;
+  }
+  return r;
+}
+
+} // namespace
+
+TEST_CASE(reader_repairs_what_it_can)
+{
+  const std::string noisy_text = file_contents(shipped + "/fandisk_noisy.off");
+  Mesh reference;
+  const cli::Read_report clean_report = read(noisy_text, cli::Format::off, reference);
+  CHECK(clean_report.notes().empty());
+  CHECK(num_faces(reference) == 12946 && num_vertices(reference) == 6475);
+  const Soup soup = soup_of(reference);
+  const auto np = params::sigma_s(0.35).sigma_c(MD::automatic_sigmas(reference).sigma_c);
+  Mesh denoised_reference = reference;
+  MD::denoise_mesh(denoised_reference, np);
+  const auto reference_moves = moves(reference, denoised_reference);
+  const auto reference_orientation = oriented_faces(reference);
+
+  // every face with its own three vertices: merged back into the same surface
+  {
+    Soup split;
+    split.points.reserve(3 * soup.faces.size());
+    for(const auto& f : soup.faces)
+    {
+      split.faces.push_back({});
+      for(std::size_t v : f)
+      {
+        split.faces.back().push_back(split.points.size());
+        split.points.push_back(soup.points[v]);
+      }
+    }
+    Mesh m;
+    const cli::Read_report r = read(split.off(), cli::Format::off, m);
+    CHECK(r.merged_points == 3 * 12946 - 6475);
+    CHECK(num_vertices(m) == 6475 && num_faces(m) == 12946);
+    CHECK(oriented_faces(m) == reference_orientation);
+    Mesh d = m;
+    MD::denoise_mesh(d, np);
+    CHECK(max_difference(moves(m, d), reference_moves) < 1e-12);
+  }
+
+  // a flipped patch of 200 faces turns back; so does the whole rest if the patch is the majority
+  for(const bool patch_is_majority : {false, true})
+  {
+    Soup flipped = soup;
+    for(std::size_t f = 0; f < flipped.faces.size(); ++f)
+      if((f < 200) != patch_is_majority)
+        std::reverse(flipped.faces[f].begin(), flipped.faces[f].end());
+    Mesh m;
+    const cli::Read_report r = read(flipped.off(), cli::Format::off, m);
+    CHECK(r.reversed_faces == 200);
+    CHECK(contains(r.notes().at(0), "200 faces were reversed"));
+    if(patch_is_majority)
+    {
+      // the file's majority orientation is the reverse of the reference's; denoising does not care
+      Mesh turned = reference;
+      CGAL::Polygon_mesh_processing::reverse_face_orientations(turned);
+      CHECK(oriented_faces(m) == oriented_faces(turned));
+    }
+    else
+      CHECK(oriented_faces(m) == reference_orientation);
+    Mesh d = m;
+    MD::denoise_mesh(d, np);
+    CHECK(max_difference(moves(m, d), reference_moves) < 1e-12);
+  }
+
+  // a non-manifold edge (a fin on an edge), a pinched vertex, a repeated face, a degenerate face,
+  // an isolated vertex, a polygon with a doubled vertex
+  {
+    Soup awkward = soup;
+    const std::size_t n = awkward.points.size();
+    const auto& f0 = soup.faces[0];
+    awkward.points.push_back(Point(1, 1, 1));                    // n: the fin's apex
+    awkward.faces.push_back({f0[0], f0[1], n});
+    awkward.points.push_back(Point(-1, -1, -1));                 // n+1, n+2: a triangle pinned at
+    awkward.points.push_back(Point(-1, -2, -1));                 // a vertex of the surface
+    awkward.faces.push_back({soup.faces[500][0], n + 1, n + 2});
+    awkward.faces.push_back(soup.faces[100]);                    // repeated face
+    awkward.faces.push_back({f0[0], f0[0], f0[1]});              // degenerate face
+    awkward.points.push_back(Point(5, 5, 5));                    // n+3: isolated
+    awkward.faces.push_back({soup.faces[7][0], soup.faces[7][1], soup.faces[7][1], soup.faces[7][2]});
+    Mesh m;
+    const cli::Read_report r = read(awkward.off(), cli::Format::off, m);
+    CHECK(r.duplicate_polygons == 2); // the repeated face and the doubled-vertex copy of face 7
+    CHECK(r.dropped_polygons == 1);
+    CHECK(r.split_points >= 3);       // the fin's edge (2 vertices) and the pinned vertex
+    CHECK(r.isolated_points == 1);
+    CHECK(num_faces(m) == 12946 + 2);
+    CHECK(valid_but_for_isolated_vertices(m) && CGAL::is_triangle_mesh(m));
+    Mesh d = m;
+    MD::denoise_mesh(d, params::sigma_s(0.35));
+    CHECK(all_finite(d));
+    bool isolated_stays = false;
+    for(auto v : vertices(m))
+      if(m.point(v) == Point(5, 5, 5))
+        isolated_stays = d.point(v) == Point(5, 5, 5);
+    CHECK(isolated_stays);
+  }
+
+  // quads: a cube in OBJ, triangulated
+  {
+    Mesh m;
+    const cli::Read_report r = read(file_contents(test_data + "/cube_quads.obj"), cli::Format::obj, m);
+    CHECK(r.triangulated_polygons == 6 && num_faces(m) == 12 && num_vertices(m) == 8);
+    CHECK(contains(r.notes().at(0), "6 polygons with more than 3 vertices were triangulated"));
+  }
+
+  // PLY (binary) and STL (ASCII and binary) of the same mesh read back the same
+  {
+    std::ostringstream ply(std::ios::binary), stl_ascii, stl_binary(std::ios::binary);
+    CGAL::IO::set_binary_mode(ply); // a stream's mode, not the named parameter, decides
+    CGAL::IO::set_binary_mode(stl_binary);
+    CHECK(CGAL::IO::write_PLY(ply, reference));
+    CHECK(CGAL::IO::write_STL(stl_ascii, reference, CGAL::parameters::use_binary_mode(false)
+                                                      .stream_precision(17)));
+    CHECK(CGAL::IO::write_STL(stl_binary, reference));
+    CHECK(stl_binary.str().size() == 84 + 50 * 12946);
+    for(const auto& [text, format] : {std::pair{ply.str(), cli::Format::ply},
+                                      std::pair{stl_ascii.str(), cli::Format::stl}})
+    {
+      Mesh m;
+      const cli::Read_report r = read(text, format, m);
+      CHECK(r.notes().empty());
+      CHECK(num_faces(m) == 12946 && num_vertices(m) == 6475);
+      CHECK(oriented_faces(m) == reference_orientation);
+    }
+    Mesh m; // binary STL stores floats: same topology, positions to float precision
+    read(stl_binary.str(), cli::Format::stl, m);
+    CHECK(num_faces(m) == 12946 && num_vertices(m) == 6475);
+  }
+  return 0;
+}
+
+TEST_CASE(reader_rejects_what_it_cannot_use)
+{
+  const std::string noisy_text = file_contents(shipped + "/fandisk_noisy.off");
+  CHECK(contains(read_error(""), "is empty"));
+  CHECK(contains(read_error("this is not a mesh\n\x01\x02\x03"), "not a valid OFF file"));
+  CHECK(contains(read_error(noisy_text.substr(0, noisy_text.size() / 2)), "truncated"));
+  CHECK(contains(read_error(noisy_text.substr(0, noisy_text.size() / 2), cli::Format::ply),
+                 "not a valid PLY file"));
+  CHECK(contains(read_error("OFF\n2000000000 1 0\n0 0 0\n"), "more than the file can hold"));
+  CHECK(contains(read_error("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "has no faces"));
+  CHECK(contains(read_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "not a valid OFF file"));
+  CHECK(contains(read_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", cli::Format::obj),
+                 "not a valid OBJ file"));
+  {
+    // a binary STL triangle with a NaN coordinate: text formats cannot even spell one
+    std::string stl(80, ' ');
+    const std::uint32_t count = 1;
+    stl.append(reinterpret_cast<const char*>(&count), 4);
+    const float values[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, std::nanf(""), 0};
+    stl.append(reinterpret_cast<const char*>(values), sizeof values);
+    stl.append(2, '\0');
+    CHECK(contains(read_error(stl, cli::Format::stl), "has a coordinate that is not a finite number"));
+  }
+  CHECK(contains(read_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n"),
+                 "no face with 3 distinct vertices"));
+  CHECK(contains(read_error("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", cli::Format::stl),
+                 "has no faces"));
+  return 0;
+}
+
+// The library, on a mesh with a hole, a second copy of itself, 40 separate triangles, a seam of
+// duplicated vertices and a pinched vertex: components do not interact, borders stay.
+TEST_CASE(holes_components_seams_and_pinched_vertices)
+{
+  Mesh noisy;
+  {
+    std::ifstream in(shipped + "/fandisk_noisy.off");
+    cli::read_triangle_mesh(in, cli::Format::off, "fandisk_noisy.off", noisy);
+  }
+  const Soup base = soup_of(noisy);
+  const double extent = 2.0; // fandisk spans about [-1, 1]
+
+  // the base with a hole: the faces around a few vertices removed
+  Soup holed;
+  holed.points = base.points;
+  std::set<std::size_t> removed_vertices{100, 101, 102, 2000};
+  for(const auto& f : base.faces)
+    if(std::none_of(f.begin(), f.end(), [&](std::size_t v) { return removed_vertices.count(v); }))
+      holed.faces.push_back(f);
+
+  auto append = [](Soup& s, const Soup& part, const Vector& shift) {
+    const std::size_t offset = s.points.size();
+    for(const Point& p : part.points)
+      s.points.push_back(p + shift);
+    for(auto f : part.faces)
+    {
+      for(std::size_t& v : f)
+        v += offset;
+      s.faces.push_back(f);
+    }
+  };
+  Soup all = holed;
+  append(all, base, Vector(3 * extent, 0, 0));
+  for(int k = 0; k < 40; ++k) // separate triangles
+    append(all, Soup{{Point(0, 0, 0), Point(0.01, 0, 0), Point(0, 0.01, 0.001 * k)}, {{0, 1, 2}}},
+           Vector(-2 * extent, 0.05 * k, 0));
+  // a fan of four triangles split along a seam of two duplicated vertices, and two triangles that
+  // share only a vertex (pinched)
+  append(all, Soup{{Point(0, 0, 0), Point(1, 0, 0.1), Point(0, 1, -0.1), Point(-1, 0, 0.1),
+                    Point(0, -1, -0.1), Point(0, 0, 0), Point(1, 0, 0.1), Point(3, 0, 0),
+                    Point(4, 1, 0), Point(4, 0, 1), Point(2, 1, 0), Point(2, 0, 1)},
+                   {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {5, 4, 6}, {7, 8, 9}, {7, 10, 11}}},
+         Vector(0, -3 * extent, 0));
+
+  auto build = [](const Soup& s) {
+    Mesh m;
+    for(const Point& p : s.points)
+      m.add_vertex(p);
+    for(const auto& f : s.faces)
+    {
+      const auto face = m.add_face(Mesh::Vertex_index(std::uint32_t(f[0])),
+                                   Mesh::Vertex_index(std::uint32_t(f[1])),
+                                   Mesh::Vertex_index(std::uint32_t(f[2])));
+      CHECK(face != Mesh::null_face());
+    }
+    return m;
+  };
+  Mesh whole = build(all);
+  CHECK(valid_but_for_isolated_vertices(whole));
+  Soup shifted;
+  append(shifted, base, Vector(3 * extent, 0, 0));
+  const Mesh copy_alone = build(shifted);
+  const Mesh holed_alone = build(holed);
+  const double sigma_c = MD::automatic_sigmas(noisy).sigma_c;
+
+  for(const MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+  {
+    const auto np = params::sigma_s(0.35).sigma_c(sigma_c).scheme(scheme);
+    Mesh w = whole, c = copy_alone, h = holed_alone;
+    MD::denoise_mesh(w, np);
+    MD::denoise_mesh(c, np);
+    MD::denoise_mesh(h, np);
+    CHECK(all_finite(w));
+    // the copy and the holed base move as they do alone; the global solve stops at a residual
+    // relative to the whole system, so it agrees to the solver's tolerance only
+    const double tolerance = scheme == MD::Scheme::local ? 1e-12 : 1e-5;
+    double copy_diff = 0, holed_diff = 0, border_move = 0, small_move = 0;
+    const std::size_t holed_n = holed.points.size(), base_n = base.points.size();
+    for(std::size_t i = 0; i < holed_n; ++i)
+    {
+      const Mesh::Vertex_index v{std::uint32_t(i)};
+      holed_diff = std::max(holed_diff, std::sqrt(CGAL::squared_distance(w.point(v), h.point(v))));
+      if(on_border(v, whole))
+        border_move = std::max(border_move, std::sqrt(CGAL::squared_distance(w.point(v), whole.point(v))));
+    }
+    for(std::size_t i = 0; i < base_n; ++i)
+      copy_diff = std::max(copy_diff, std::sqrt(CGAL::squared_distance(
+                                        w.point(Mesh::Vertex_index(std::uint32_t(holed_n + i))),
+                                        c.point(Mesh::Vertex_index(std::uint32_t(i))))));
+    for(std::size_t i = holed_n + base_n; i < all.points.size(); ++i)
+    {
+      const Mesh::Vertex_index v{std::uint32_t(i)};
+      small_move = std::max(small_move, std::sqrt(CGAL::squared_distance(w.point(v), whole.point(v))));
+    }
+    std::cout << (scheme == MD::Scheme::local ? "local" : "global")
+              << ": copy differs by " << copy_diff << ", holed base by " << holed_diff
+              << ", border and seam vertices moved by " << border_move + small_move << std::endl;
+    CHECK(copy_diff < tolerance * extent);
+    CHECK(holed_diff < tolerance * extent);
+    // every vertex of the separate triangles, the seam and the pinched pair is on a border
+    CHECK(border_move == 0 && small_move == 0);
+    // the hole's border is a border, and the interior did move
+    double interior_move = 0;
+    for(std::size_t i = 0; i < holed_n; ++i)
+    {
+      const Mesh::Vertex_index v{std::uint32_t(i)};
+      interior_move = std::max(interior_move, std::sqrt(CGAL::squared_distance(w.point(v), whole.point(v))));
+    }
+    CHECK(interior_move > 1e-3);
+  }
+  return 0;
+}
+
+int main(int argc, char** argv) { return test::main(argc, argv); }
