@@ -18,6 +18,7 @@ include(CTest)
 
 option(MESH_DENOISING_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
 option(MESH_DENOISING_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(MESH_DENOISING_BUILD_FUZZER "Build the libFuzzer target (clang only)" OFF)
 option(MESH_DENOISING_WITH_OPENMESH "Test on OpenMesh meshes if OpenMesh is found" ON)
 
 find_package(CGAL 5.5 REQUIRED)
@@ -46,6 +47,9 @@ if(MESH_DENOISING_BUILD_BENCHMARKS)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(test)
+endif()
+if(MESH_DENOISING_BUILD_FUZZER)
+  add_subdirectory(test/fuzz)
 endif()
 
 # Installation: headers and a CMake package, so that downstream code writes

@@ -93,7 +93,7 @@ if(TARGET bilateral_denoise)
                OUTPUT ${cli_dir}/truncated.off EXPECT_OUTPUT OFF STDERR "not a valid OFF file")
   add_cli_test(repaired_input 0 ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/awkward.off ${cli_dir}/awkward.off
                OUTPUT ${cli_dir}/awkward.off EXPECT_OUTPUT ON
-               STDOUT "repaired   1 vertices at the position.*repaired   1 faces with fewer than 3.*repaired   1 faces repeating.*repaired   [0-9]+ vertex copies.*repaired   1 faces were reversed.*repaired   1 vertices belong to no face.*repaired   6 polygons.*triangulated")
+               STDOUT "repaired   1 vertices at the position.*repaired   1 faces with fewer than 3.*repaired   2 triangles on the vertices of another.*repaired   [0-9]+ vertex copies.*repaired   2 triangles were reversed.*repaired   1 vertices belong to no face.*repaired   7 polygons.*triangulated")
   add_cli_test(unsupported_format 1 ARGS ${noisy} ${cli_dir}/out.xyz STDERR "unsupported output format")
   add_cli_test(unwritable_output 1 ARGS ${noisy} ${cli_dir}/no/such/dir/out.off STDERR "cannot write")
   add_cli_test(same_path 1 ARGS ${cli_dir}/same.off ${cli_dir}/same.off

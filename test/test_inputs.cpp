@@ -220,7 +220,7 @@ TEST_CASE(reader_repairs_what_it_can)
     Mesh m;
     const cli::Read_report r = read(flipped.off(), cli::Format::off, m);
     CHECK(r.reversed_faces == 200);
-    CHECK(contains(r.notes().at(0), "200 faces were reversed"));
+    CHECK(contains(r.notes().at(0), "200 triangles were reversed"));
     if(patch_is_majority)
     {
       // the file's majority orientation is the reverse of the reference's; denoising does not care

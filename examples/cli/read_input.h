@@ -14,7 +14,6 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -24,10 +23,12 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <istream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,9 +60,9 @@ struct Read_report
   std::size_t polygons = 0;             // faces in the file
   std::size_t merged_points = 0;        // vertices at the same position as another, merged
   std::size_t dropped_polygons = 0;     // faces with fewer than 3 distinct vertices, dropped
-  std::size_t duplicate_polygons = 0;   // faces on the same vertices as another, dropped
+  std::size_t duplicate_polygons = 0;   // triangles on the same vertices as another, dropped
   std::size_t split_points = 0;         // copies made to split non-manifold vertices and edges
-  std::size_t reversed_faces = 0;       // faces turned to agree with their component
+  std::size_t reversed_faces = 0;       // triangles turned to agree with their component
   std::size_t isolated_points = 0;      // vertices of no face (kept; they do not move)
   std::size_t triangulated_polygons = 0;// faces with more than 3 vertices, triangulated
   std::size_t triangles = 0;            // faces of the mesh built
@@ -76,9 +77,9 @@ struct Read_report
     };
     add(merged_points, "vertices at the position of another vertex were merged with it");
     add(dropped_polygons, "faces with fewer than 3 distinct vertices were dropped");
-    add(duplicate_polygons, "faces repeating another face's vertices were dropped");
+    add(duplicate_polygons, "triangles on the vertices of another triangle were dropped");
     add(split_points, "vertex copies were made to split non-manifold vertices or edges");
-    add(reversed_faces, "faces were reversed to agree with the orientation of their component");
+    add(reversed_faces, "triangles were reversed to agree with the orientation of their component");
     add(isolated_points, "vertices belong to no face (kept, not moved)");
     add(triangulated_polygons, "polygons with more than 3 vertices were triangulated");
     return n;
@@ -87,33 +88,182 @@ struct Read_report
 
 namespace internal {
 
-// Lower bound on the bytes an ASCII OFF file needs for the counts its header declares, so that a
-// corrupt header cannot make the reader allocate gigabytes for a file of a few bytes.
-inline void check_off_header(std::istream& is, std::streamoff size, const std::string& name)
+// Reads an ASCII OFF file (OFF, COFF, NOFF, ... : extra values on a line, such as colours, are
+// skipped). Returns false for a binary OFF file, left to CGAL's reader; throws on anything else
+// that is not a valid OFF file. CGAL's scanner is not used for text: it converts out-of-range
+// indices from double to integer, which is undefined behaviour.
+template <typename Point, typename Polygon>
+bool read_ascii_off(std::istream& is, std::streamoff size, const std::string& name,
+                    std::vector<Point>& points, std::vector<Polygon>& polygons)
+{
+  auto fail = [&](const std::string& why) {
+    throw std::invalid_argument("cannot read " + name + ": not a valid OFF file, or truncated (" +
+                                why + ")");
+  };
+  std::string line;
+  std::size_t line_number = 0;
+  std::vector<std::string> words;
+  // the next line with something on it, comments removed, split into words
+  auto next_line = [&]() {
+    while(std::getline(is, line))
+    {
+      ++line_number;
+      const std::size_t hash = line.find('#');
+      if(hash != std::string::npos)
+        line.erase(hash);
+      std::istringstream in(line);
+      words.clear();
+      for(std::string w; in >> w;)
+        words.push_back(w);
+      if(!words.empty())
+        return true;
+    }
+    return false;
+  };
+  auto number = [&](const std::string& w, double& v) {
+    char* end = nullptr;
+    v = std::strtod(w.c_str(), &end);
+    return !w.empty() && *end == '\0';
+  };
+  auto whole = [&](const std::string& w, std::size_t& v) {
+    if(w.empty() || w.size() > 18 || !std::all_of(w.begin(), w.end(), [](char c) {
+         return c >= '0' && c <= '9';
+       }))
+      return false;
+    v = static_cast<std::size_t>(std::stoull(w));
+    return true;
+  };
+
+  if(!next_line())
+    fail("no header");
+  const std::string magic = words[0];
+  if(magic.size() < 3 || magic.size() > 6 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
+    fail("it does not start with OFF");
+  std::size_t first = 1;
+  if(words.size() > 1 && words[1] == "BINARY")
+    return false;
+  if(magic[0] == 'n' || magic.find('4') != std::string::npos)
+    fail("only 3D OFF files are read");
+  if(words.size() == 1)
+  {
+    if(!next_line())
+      fail("no counts");
+    first = 0;
+  }
+  std::size_t nv = 0, nf = 0;
+  if(words.size() < first + 2 || !whole(words[first], nv) || !whole(words[first + 1], nf))
+    fail("bad counts on line " + std::to_string(line_number));
+  // a vertex takes at least "0 0 0\n", a face at least "3 0 0 0\n"
+  if(6.0 * double(nv) + 8.0 * double(nf) > double(size) + 64.0)
+    fail("its header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+         " faces, more than the file can hold");
+  points.reserve(nv);
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    double c[3];
+    if(!next_line() || words.size() < 3 || !number(words[0], c[0]) || !number(words[1], c[1]) ||
+       !number(words[2], c[2]))
+      fail("vertex " + std::to_string(i) + " on line " + std::to_string(line_number));
+    points.emplace_back(c[0], c[1], c[2]);
+  }
+  polygons.reserve(nf);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    std::size_t n = 0;
+    if(!next_line() || !whole(words[0], n) || words.size() < n + 1)
+      fail("face " + std::to_string(f) + " on line " + std::to_string(line_number));
+    Polygon p(n);
+    for(std::size_t k = 0; k < n; ++k)
+      if(!whole(words[k + 1], p[k]) || p[k] >= nv)
+        fail("face " + std::to_string(f) + " on line " + std::to_string(line_number) +
+             " has a vertex index that is not one of the " + std::to_string(nv) + " vertices");
+    polygons.push_back(std::move(p));
+  }
+  return true;
+}
+
+// The header of a PLY file, checked before CGAL's reader, which trusts it (a "property" line
+// before any "element" line makes it read past an empty list).
+inline void check_ply_header(std::istream& is, std::streamoff size, const std::string& name)
 {
   const std::streampos start = is.tellg();
-  std::string magic;
-  is >> magic;
-  if(magic.size() >= 3 && magic.size() <= 6 && magic.compare(magic.size() - 3, 3, "OFF") == 0)
+  auto fail = [&](const std::string& why) {
+    throw std::invalid_argument("cannot read " + name + ": not a valid PLY file (" + why + ")");
+  };
+  std::string line;
+  if(!std::getline(is, line) || line.compare(0, 3, "ply") != 0)
+    fail("it does not start with 'ply'");
+  // CGAL's reader also dereferences null when a coordinate is not a floating-point property or
+  // a type is unknown: only what it reads safely passes.
+  auto is_type = [](const std::string& t) {
+    static const char* const types[] = {"char", "uchar", "short", "ushort", "int", "uint",
+                                        "float", "double", "int8", "uint8", "int16", "uint16",
+                                        "int32", "uint32", "float32", "float64"};
+    return std::find(std::begin(types), std::end(types), t) != std::end(types);
+  };
+  auto is_real = [](const std::string& t) {
+    return t == "float" || t == "double" || t == "float32" || t == "float64";
+  };
+  bool format = false, end = false;
+  std::string element;
+  int coordinates = 0;
+  while(!end && std::getline(is, line))
   {
-    // skip comments; a binary OFF file has no numbers here and is left to the reader
-    while(is >> std::ws && is.peek() == '#')
+    std::istringstream words(line);
+    std::string keyword;
+    if(!(words >> keyword) || keyword == "comment" || keyword == "obj_info")
+      continue;
+    if(keyword == "format")
     {
-      std::string line;
-      std::getline(is, line);
+      std::string kind;
+      words >> kind;
+      if(kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian")
+        fail("unknown format '" + kind + "'");
+      format = true;
     }
-    double nv = 0, nf = 0;
-    if(is >> nv >> nf)
+    else if(keyword == "element")
     {
-      // a vertex takes at least "0 0 0\n", a face at least "3 0 0 0\n"
-      if(!(nv >= 0) || !(nf >= 0) || 6.0 * nv + 8.0 * nf > double(size) + 64.0)
-        throw std::invalid_argument(name + " is not a valid OFF file: its header declares " +
-                                    std::to_string(static_cast<long long>(std::min(nv, 1e18))) +
-                                    " vertices and " +
-                                    std::to_string(static_cast<long long>(std::min(nf, 1e18))) +
-                                    " faces, more than the file can hold");
+      double count = -1;
+      if(!(words >> element >> count) || !(count >= 0) || count > double(size))
+        fail("bad element line '" + line + "'");
     }
+    else if(keyword == "property")
+    {
+      if(element.empty())
+        fail("a property before any element");
+      std::string type, property;
+      if(!(words >> type))
+        fail("bad property line '" + line + "'");
+      if(type == "list")
+      {
+        std::string count_type, item_type;
+        if(!(words >> count_type >> item_type >> property) || !is_type(count_type) ||
+           !is_type(item_type) || is_real(count_type))
+          fail("bad property line '" + line + "'");
+        if(element == "face" && is_real(item_type))
+          fail("face indices of a floating-point type");
+      }
+      else
+      {
+        if(!(words >> property) || !is_type(type))
+          fail("bad property line '" + line + "'");
+        if(element == "vertex" && (property == "x" || property == "y" || property == "z"))
+        {
+          if(!is_real(type))
+            fail("vertex coordinate '" + property + "' of type " + type);
+          ++coordinates;
+        }
+      }
+    }
+    else if(keyword == "end_header")
+      end = true;
+    else
+      fail("unknown header line '" + line + "'");
   }
+  if(coordinates != 3)
+    fail("the vertices need exactly one x, y and z");
+  if(!format || !end)
+    fail("incomplete header");
   is.clear();
   is.seekg(start);
 }
@@ -228,6 +378,73 @@ std::size_t drop_repeated_polygons(std::vector<Polygon>& polygons)
   return dropped;
 }
 
+// Splits a polygon of more than 3 vertices into triangles, appended to `out`, by ear clipping in
+// the plane of its Newell normal; a polygon with no ear left (self-intersecting, or degenerate)
+// has its remaining part fanned. Quadratic in the polygon's size, and free of predicates that
+// could fail on degenerate input.
+template <typename Point, typename Polygon>
+void triangulate_polygon(const std::vector<Point>& points, const Polygon& p,
+                         std::vector<Polygon>& out)
+{
+  const std::size_t n = p.size();
+  double nx = 0, ny = 0, nz = 0;
+  std::vector<std::array<double, 3>> q(n);
+  for(std::size_t i = 0; i < n; ++i)
+    q[i] = {CGAL::to_double(points[p[i]].x()), CGAL::to_double(points[p[i]].y()),
+            CGAL::to_double(points[p[i]].z())};
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const auto& a = q[i];
+    const auto& b = q[(i + 1) % n];
+    nx += (a[1] - b[1]) * (a[2] + b[2]);
+    ny += (a[2] - b[2]) * (a[0] + b[0]);
+    nz += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  // an in-plane basis (u, v) with u x v along the normal
+  std::array<double, 3> u{0, 0, 0};
+  const double ax = std::abs(nx), ay = std::abs(ny), az = std::abs(nz);
+  if(ax <= ay && ax <= az) u = {0, -nz, ny};
+  else if(ay <= az) u = {-nz, 0, nx};
+  else u = {-ny, nx, 0};
+  const std::array<double, 3> v{ny * u[2] - nz * u[1], nz * u[0] - nx * u[2], nx * u[1] - ny * u[0]};
+  std::vector<std::array<double, 2>> xy(n);
+  for(std::size_t i = 0; i < n; ++i)
+    xy[i] = {q[i][0] * u[0] + q[i][1] * u[1] + q[i][2] * u[2],
+             q[i][0] * v[0] + q[i][1] * v[1] + q[i][2] * v[2]};
+  auto turn = [&](std::size_t a, std::size_t b, std::size_t c) {
+    return (xy[b][0] - xy[a][0]) * (xy[c][1] - xy[a][1]) - (xy[b][1] - xy[a][1]) * (xy[c][0] - xy[a][0]);
+  };
+  std::vector<std::size_t> left(n);
+  for(std::size_t i = 0; i < n; ++i)
+    left[i] = i;
+  while(left.size() > 3)
+  {
+    const std::size_t m = left.size();
+    std::size_t ear = m;
+    for(std::size_t k = 0; k < m && ear == m; ++k)
+    {
+      const std::size_t a = left[(k + m - 1) % m], b = left[k], c = left[(k + 1) % m];
+      if(!(turn(a, b, c) > 0))
+        continue;
+      bool empty = true;
+      for(std::size_t r = 0; r < m && empty; ++r)
+      {
+        const std::size_t d = left[r];
+        if(d != a && d != b && d != c)
+          empty = !(turn(a, b, d) >= 0 && turn(b, c, d) >= 0 && turn(c, a, d) >= 0);
+      }
+      if(empty)
+        ear = k;
+    }
+    if(ear == m)
+      break;
+    out.push_back({p[left[(ear + m - 1) % m]], p[left[ear]], p[left[(ear + 1) % m]]});
+    left.erase(left.begin() + std::ptrdiff_t(ear));
+  }
+  for(std::size_t k = 1; k + 1 < left.size(); ++k)
+    out.push_back({p[left[0]], p[left[k]], p[left[k + 1]]});
+}
+
 template <typename Polygon>
 bool is_rotation_of_reversed(const Polygon& p, const Polygon& original)
 {
@@ -275,13 +492,19 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
   switch(format)
   {
   case Format::off:
-    internal::check_off_header(is, size, name);
-    ok = CGAL::IO::read_OFF(is, points, polygons, quiet);
+    ok = internal::read_ascii_off(is, size, name, points, polygons);
+    if(!ok) // binary
+    {
+      is.clear();
+      is.seekg(0);
+      ok = CGAL::IO::read_OFF(is, points, polygons, quiet);
+    }
     break;
   case Format::obj:
     ok = CGAL::IO::read_OBJ(is, points, polygons, quiet);
     break;
   case Format::ply:
+    internal::check_ply_header(is, size, name);
     ok = CGAL::IO::read_PLY(is, points, polygons, quiet);
     break;
   case Format::stl:
@@ -350,6 +573,22 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
   }
   if(polygons.empty())
     throw std::invalid_argument(name + " has no face with 3 distinct vertices");
+  // Polygons become triangles here, before any orientation or manifold repair.
+  if(std::any_of(polygons.begin(), polygons.end(), [](const Polygon& p) { return p.size() > 3; }))
+  {
+    std::vector<Polygon> triangles;
+    triangles.reserve(polygons.size());
+    for(const Polygon& p : polygons)
+      if(p.size() == 3)
+        triangles.push_back(p);
+      else
+      {
+        ++report.triangulated_polygons;
+        internal::triangulate_polygon(points, p, triangles);
+      }
+    polygons.swap(triangles);
+  }
+
   report.duplicate_polygons = internal::drop_repeated_polygons(polygons);
 
   {
@@ -448,13 +687,6 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
     built.remove_property_map(component);
   }
 
-  if(!CGAL::is_triangle_mesh(built))
-  {
-    for(auto f : faces(built))
-      report.triangulated_polygons += (degree(f, built) > 3) ? 1 : 0;
-    if(!PMP::triangulate_faces(built))
-      throw std::invalid_argument(name + ": cannot triangulate its polygons");
-  }
   report.triangles = num_faces(built);
   mesh = std::move(built);
   return report;
