@@ -25,6 +25,22 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 
+# TBB is optional: it serves CGAL::Parallel_tag. The package itself does not link it; a program
+# that wants parallel runs links CGAL::TBB_support, as the programs here do when TBB is found.
+option(MESH_DENOISING_WITH_TBB "Link the tests, examples and benchmarks with TBB if found" ON)
+set(MESH_DENOISING_TBB_TARGET "")
+if(MESH_DENOISING_WITH_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  if(TARGET CGAL::TBB_support)
+    set(MESH_DENOISING_TBB_TARGET CGAL::TBB_support)
+    message(STATUS "TBB found: CGAL::Parallel_tag runs in parallel")
+  endif()
+endif()
+if(NOT MESH_DENOISING_TBB_TARGET)
+  message(STATUS "Without TBB: CGAL::Parallel_if_available_tag runs sequentially")
+endif()
+
 add_library(Mesh_denoising INTERFACE)
 add_library(Mesh_denoising::Mesh_denoising ALIAS Mesh_denoising)
 target_include_directories(Mesh_denoising INTERFACE

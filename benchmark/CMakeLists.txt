@@ -1,8 +1,8 @@
 add_executable(denoise_pair denoise_pair.cpp)
-target_link_libraries(denoise_pair PRIVATE Mesh_denoising::Mesh_denoising)
+target_link_libraries(denoise_pair PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENOISING_TBB_TARGET})
 
 add_executable(accuracy accuracy.cpp)
-target_link_libraries(accuracy PRIVATE Mesh_denoising::Mesh_denoising)
+target_link_libraries(accuracy PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENOISING_TBB_TARGET})
 
 add_executable(scaling scaling.cpp)
-target_link_libraries(scaling PRIVATE Mesh_denoising::Mesh_denoising)
+target_link_libraries(scaling PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENOISING_TBB_TARGET})

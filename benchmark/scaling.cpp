@@ -2,13 +2,16 @@
 // the peak memory is this run's own):
 //
 //   scaling MESH [--subdivide N] [--scheme local|global] [--repeat R] [--label NAME]
+//           [--threads T] [--fixed-weights 0|1]
 //
 // The mesh is Loop-subdivided N times, perturbed with seeded Gaussian noise (0.2 x mean edge
 // length, seed 1), then denoised with the vertex neighbourhood, sigma_s = 0.35, 20 normal
-// iterations with the range weights recomputed each time (local) or lambda = 0.01 (global), and
-// 10 vertex iterations. Prints CSV rows
+// iterations with the range weights recomputed each time (local; --fixed-weights 1: measured
+// once) or lambda = 0.01 (global), and 10 vertex iterations, on T threads (default 1; with
+// CGAL::Parallel_if_available_tag, so T > 1 needs TBB). Prints CSV rows
 //   label,faces,scheme,stage,seconds,rss_after_load_mb,peak_rss_mb
-// with the median over R runs of each stage.
+// with the median over R runs of each stage, then of the whole library call (`denoise_mesh`,
+// stage "library call"), which is what a user's program pays.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -17,6 +20,12 @@
 #include <CGAL/Mesh_denoising/add_noise.h>
 #include <CGAL/Mesh_denoising/filter_face_normals.h>
 
+#include <CGAL/Mesh_denoising/denoise_mesh.h>
+
+#if defined(CGAL_LINKED_WITH_TBB)
+#include <tbb/global_control.h>
+#endif
+
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -24,6 +33,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -69,7 +79,8 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "usage: scaling MESH [--subdivide N] [--scheme local|global] [--repeat R] [--label NAME]\n");
     return 2;
   }
-  int subdivide = 0, repeat = 1;
+  int subdivide = 0, repeat = 1, threads = 1;
+  bool fixed_weights = false;
   std::string scheme = "local", label = argv[1];
   for(int i = 2; i + 1 < argc; i += 2)
   {
@@ -78,8 +89,21 @@ int main(int argc, char** argv)
     else if(a == "--scheme") scheme = v;
     else if(a == "--repeat") repeat = std::max(1, std::stoi(v));
     else if(a == "--label") label = v;
+    else if(a == "--threads") threads = std::max(1, std::stoi(v));
+    else if(a == "--fixed-weights") fixed_weights = v == "1";
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
+
+#if defined(CGAL_LINKED_WITH_TBB)
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+#else
+  if(threads > 1)
+  {
+    std::fprintf(stderr, "--threads %d needs a build with TBB\n", threads);
+    return 2;
+  }
+#endif
+  const MDI::Execution exec{threads > 1};
 
   Mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh))
@@ -97,7 +121,7 @@ int main(int argc, char** argv)
                     .lambda(0.01)
                     .face_neighborhood(MD::Face_neighborhood::vertex)
                     .number_of_vertex_iterations(10)
-                    .recompute_weights(true);
+                    .recompute_weights(!fixed_weights);
   const MDI::Settings s = MDI::read_settings(np);
 
   std::map<std::string, std::vector<double>> times;
@@ -115,35 +139,59 @@ int main(int argc, char** argv)
     Mesh m = mesh;
     MDI::Problem p;
     std::vector<MDI::Vec3> normals;
-    stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, np, true); });
+    stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, np, true, exec); });
     if(scheme == "local")
     {
       std::vector<double> spatial, w;
       stage("weights", [&] {
-        spatial = MDI::spatial_weights(p.field, p.sigma_c);
-        MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, p.sigma_s, w);
+        spatial = MDI::spatial_weights(p.field, p.sigma_c, exec);
+        if(!s.recompute_weights)
+          MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, p.sigma_s, w, exec);
       });
       stage("normal filtering", [&] {
         MDI::iterate_local(p.field, spatial, w, p.sigma_s, s.normal_iterations,
-                           s.recompute_weights, normals, MDI::Progress{});
+                           s.recompute_weights, normals, MDI::Progress{}, exec);
       });
     }
     else
     {
+      // the default solver's path: matrix-free conjugate gradient (internal/global_cg.h)
       MDI::Global_weights g;
-      MD::Eigen_conjugate_gradient_traits solver;
-      MD::Eigen_conjugate_gradient_traits::Matrix P(static_cast<int>(p.field.normals.size()));
-      stage("weights", [&] { g = MDI::global_weights(p.field, p.sigma_s, p.sigma_c); });
-      stage("assembly", [&] {
-        MDI::assemble_global_matrix(p.field.neighbors, g, s.lambda, P);
-        P.eigen_object(); // Eigen builds the matrix from its triplets on first use
+      std::unique_ptr<MDI::Global_operator> P;
+      stage("weights", [&] { g = MDI::global_weights(p.field, p.sigma_s, p.sigma_c, exec); });
+      stage("operator", [&] {
+        P = std::make_unique<MDI::Global_operator>(p.field.neighbors, g.W, g.has_row, g.A,
+                                                   s.lambda, exec);
       });
-      stage("solve", [&] { MDI::solve_global(p.field, g, s.lambda, solver, P, normals); });
+      stage("solve", [&] {
+        std::vector<MDI::Vec3> B(p.field.normals.size());
+        for(std::size_t i = 0; i < B.size(); ++i)
+          B[i] = (s.lambda * g.A[i]) * p.field.normals[i];
+        normals = p.field.normals;
+        if(!MDI::solve_with_cg(*P, B, normals, MDI::Cg_settings{}, exec))
+          std::fprintf(stderr, "the solve did not converge\n");
+        for(auto& n : normals)
+          MDI::normalize(n);
+      });
     }
     std::vector<MDI::Vec3> x = p.mesh.points;
-    stage("vertex update", [&] { MDI::update_vertices(p.mesh, normals, s.vertex_iterations, x, MDI::Progress{}); });
+    stage("vertex update", [&] {
+      MDI::update_vertices(p.mesh, normals, s.vertex_iterations, x, MDI::Progress{}, false, exec);
+    });
     stage("write back", [&] { MDI::write_points(m, x, np); });
   }
+  std::vector<double> call;
+  for(int r = 0; r < repeat; ++r)
+  {
+    Mesh m = mesh;
+    const auto t = Clock::now();
+    if(threads > 1)
+      MD::denoise_mesh<CGAL::Parallel_if_available_tag>(m, np.scheme(scheme == "local" ? MD::Scheme::local : MD::Scheme::global));
+    else
+      MD::denoise_mesh<CGAL::Sequential_tag>(m, np.scheme(scheme == "local" ? MD::Scheme::local : MD::Scheme::global));
+    call.push_back(std::chrono::duration<double>(Clock::now() - t).count());
+  }
+  std::sort(call.begin(), call.end());
 
   const double peak = peak_mb();
   double total = 0;
@@ -158,5 +206,7 @@ int main(int argc, char** argv)
   }
   std::printf("%s,%zu,%s,total,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh), scheme.c_str(),
               total, rss_loaded, peak);
+  std::printf("%s,%zu,%s,library call,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh),
+              scheme.c_str(), call[call.size() / 2], rss_loaded, peak_mb());
   return 0;
 }

@@ -2,12 +2,12 @@
 foreach(example denoise_surface_mesh global_scheme_with_solver polyhedron_without_ids
                 filter_normals_only add_noise)
   add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE Mesh_denoising::Mesh_denoising)
+  target_link_libraries(${example} PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENOISING_TBB_TARGET})
   target_compile_definitions(${example} PRIVATE CGAL_MESH_DENOISING_DATA="${MESH_DENOISING_DATA_DIR}")
 endforeach()
 
 add_executable(bilateral_denoise cli/bilateral_denoise.cpp)
-target_link_libraries(bilateral_denoise PRIVATE Mesh_denoising::Mesh_denoising)
+target_link_libraries(bilateral_denoise PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENOISING_TBB_TARGET})
 
 # Each example runs as a test on the shipped meshes.
 if(BUILD_TESTING)

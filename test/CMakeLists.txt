@@ -1,7 +1,7 @@
 # Few translation units, each covering much: CGAL headers are slow to compile.
 function(add_denoising_test_program name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE Mesh_denoising::Mesh_denoising)
+  target_link_libraries(${name} PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENOISING_TBB_TARGET})
   target_compile_definitions(${name} PRIVATE
     MESH_DENOISING_DATA_DIR="${MESH_DENOISING_DATA_DIR}"
     MESH_DENOISING_SHARED_DATA_DIR="${MESH_DENOISING_SHARED_DATA_DIR}"
@@ -20,7 +20,7 @@ add_denoising_test_program(test_denoising)
 add_denoising_cases(test_denoising
   shipped_fandisk_improves public_pairs_improve open_boundary_and_constrained_vertices_stay
   lambda_one_returns_input_normals face_area_map_is_used automatic_sigmas zero_iterations_change_nothing cancel_leaves_mesh_unchanged
-  bad_parameters_are_rejected degenerate_and_small_inputs result_scales_with_the_input inversion_guard noise_is_seeded noise_kinds metrics_on_hand_computed_cases)
+  bad_parameters_are_rejected degenerate_and_small_inputs result_scales_with_the_input inversion_guard noise_is_seeded noise_kinds metrics_on_hand_computed_cases exponential_is_accurate)
 
 add_denoising_test_program(test_inputs)
 add_denoising_cases(test_inputs
@@ -37,7 +37,7 @@ if(OpenMesh_FOUND)
 else()
   message(STATUS "OpenMesh not found: the mesh-type test covers CGAL meshes only")
 endif()
-add_denoising_cases(test_mesh_types mesh_types_agree solvers_agree parameter_order_does_not_matter)
+add_denoising_cases(test_mesh_types mesh_types_agree parallel_matches_sequential solvers_agree parameter_order_does_not_matter)
 
 # The command-line tool: exit codes, messages and files.
 if(TARGET bilateral_denoise)
@@ -76,6 +76,8 @@ if(TARGET bilateral_denoise)
   add_cli_test(edge_recompute_ply 0 ARGS ${noisy} ${cli_dir}/edge.ply --neighborhood edge --recompute-weights
                --normal-iterations 8 --vertex-iterations 5 --sigma-c 0.02
                OUTPUT ${cli_dir}/edge.ply EXPECT_OUTPUT ON STDOUT "sigma_c=0.02 .*neighborhood=edge.*recompute_weights=yes")
+  add_cli_test(threads 0 ARGS ${noisy} ${cli_dir}/threads.off --threads 1 OUTPUT ${cli_dir}/threads.off EXPECT_OUTPUT ON)
+  add_cli_test(bad_threads 2 ARGS ${noisy} ${cli_dir}/x.off --threads 0 STDERR "--threads expects a number from 1")
   add_cli_test(stl 0 ARGS ${noisy} ${cli_dir}/out.stl OUTPUT ${cli_dir}/out.stl EXPECT_OUTPUT ON)
   add_cli_test(no_arguments 2 STDERR "expected INPUT and OUTPUT")
   add_cli_test(unknown_option 2 ARGS ${noisy} ${cli_dir}/x.off --frobnicate STDERR "unknown option --frobnicate")

@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_denoising/metrics.h>
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <iomanip>
 #include <string>
@@ -357,6 +358,10 @@ TEST_CASE(degenerate_and_small_inputs)
     // an empty mesh: nothing to do, nothing thrown
     Mesh empty;
     CHECK(MD::denoise_mesh(empty, params::scheme(scheme)));
+    // also through a user's solver, whose matrix type may refuse the size 0
+    CHECK(MD::denoise_mesh(empty, params::scheme(scheme).sparse_linear_solver(
+                                    CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<
+                                      CGAL::Eigen_sparse_matrix<double>::EigenType>>())));
 
     // a single triangle: it has no neighbour, keeps its normal, and its vertices are on the border
     Mesh one;
@@ -582,6 +587,25 @@ TEST_CASE(metrics_on_hand_computed_cases)
   CHECK(std::abs(e.msae - phi * phi / 2) < 1e-12);
   CHECK(std::abs(e.mean_angle - phi / 2 * 180 / 3.14159265358979323846) < 1e-9);
   CHECK(e.flipped == 0);
+  return 0;
+}
+
+// The filters' exponential against std::exp over its whole domain.
+TEST_CASE(exponential_is_accurate)
+{
+  double worst = 0;
+  for(int i = 0; i <= 200000; ++i)
+  {
+    const double x = -708.0 * double(i) / 200000.0 - 1e-3 * std::sin(double(i));
+    const double x0 = std::min(0.0, x);
+    const double exact = std::exp(x0);
+    worst = std::max(worst, std::abs(MD::internal::exp_nonpositive(x0) - exact) / exact);
+  }
+  std::cout << "largest relative error " << worst << std::endl;
+  CHECK(worst < 1e-12);
+  CHECK(MD::internal::exp_nonpositive(0.0) == 1.0);
+  CHECK(MD::internal::exp_nonpositive(-800.0) == 0.0);
+  CHECK(MD::internal::exp_nonpositive(-std::numeric_limits<double>::infinity()) == 0.0);
   return 0;
 }
 

@@ -18,6 +18,10 @@
 
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
 
+#if defined(CGAL_LINKED_WITH_TBB)
+#include <tbb/global_control.h>
+#endif
+
 #include <cmath>
 #include <map>
 #include <vector>
@@ -158,6 +162,63 @@ TEST_CASE(mesh_types_agree)
   check_all_mesh_types_agree("local, edge, recomputed",
                              params::face_neighborhood(MD::Face_neighborhood::edge).recompute_weights(true));
   check_all_mesh_types_agree("global", params::scheme(MD::Scheme::global).lambda(0.01));
+  return 0;
+}
+
+// The parallel kernels give the sequential result to the last bit, with 1 and with 2 threads.
+TEST_CASE(parallel_matches_sequential)
+{
+#if defined(CGAL_LINKED_WITH_TBB)
+  std::cout << "TBB is linked: comparing Parallel_tag runs with 1 and 2 threads" << std::endl;
+#else
+  std::cout << "TBB is not linked: Parallel_if_available_tag runs sequentially" << std::endl;
+#endif
+  Surface_mesh noisy;
+  CHECK(CGAL::IO::read_polygon_mesh(std::string(MESH_DENOISING_DATA_DIR) + "/fandisk_noisy.off", noisy));
+  // two copies side by side: more faces than one block of work, so that the work is split
+  Surface_mesh input = noisy;
+  {
+    Surface_mesh shifted = noisy;
+    for(auto v : vertices(shifted))
+      shifted.point(v) = shifted.point(v) + Vector(3, 0, 0);
+    input.join(shifted);
+  }
+  for(const MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+    for(const bool recompute : {true, false})
+    {
+      const auto np = params::scheme(scheme).recompute_weights(recompute).number_of_iterations(8);
+      Surface_mesh sequential = input;
+      MD::denoise_mesh<CGAL::Sequential_tag>(sequential, np);
+      for(int threads : {1, 2})
+      {
+#if defined(CGAL_LINKED_WITH_TBB)
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+#endif
+        Surface_mesh parallel = input;
+        MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel, np);
+        std::size_t different = 0;
+        for(auto v : vertices(input))
+          different += parallel.point(v) == sequential.point(v) ? 0 : 1;
+        if(different > 0)
+          std::cerr << "scheme " << int(scheme) << ", recompute " << recompute << ", " << threads
+                    << " threads: " << different << " vertices differ" << std::endl;
+        CHECK(different == 0);
+      }
+    }
+  // the other public functions take the tag too
+  Surface_mesh a = input, b = input;
+  auto na = a.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
+  auto nb = b.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;
+  MD::filter_face_normals_local<CGAL::Parallel_if_available_tag>(a, na);
+  MD::filter_face_normals_local(b, nb);
+  MD::update_vertex_positions<CGAL::Parallel_if_available_tag>(a, na);
+  MD::update_vertex_positions(b, nb);
+  bool same = true;
+  for(auto v : vertices(a))
+    same = same && a.point(v) == b.point(v);
+  CHECK(same);
+  CHECK(MD::automatic_sigmas<CGAL::Parallel_if_available_tag>(input).sigma_s ==
+        MD::automatic_sigmas(input).sigma_s);
   return 0;
 }
 

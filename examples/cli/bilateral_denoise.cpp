@@ -9,6 +9,10 @@
 
 #include "read_input.h"
 
+#if defined(CGAL_LINKED_WITH_TBB)
+#include <tbb/global_control.h>
+#endif
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +29,8 @@ namespace fs = std::filesystem;
 namespace MD = CGAL::Mesh_denoising;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+// TBB, if the tool was built with it, runs the kernels on all cores; the result does not change.
+using Concurrency = CGAL::Parallel_if_available_tag;
 
 namespace {
 
@@ -38,6 +44,7 @@ struct Options
   double lambda = MD::internal::default_lambda;
   MD::Face_neighborhood neighborhood = MD::internal::default_neighborhood;
   bool recompute_weights = MD::internal::default_recompute_weights;
+  long threads = 0; // 0: all the machine's
 };
 
 void print_help(std::ostream& os)
@@ -63,6 +70,7 @@ void print_help(std::ostream& os)
         "  --neighborhood vertex|edge  faces sharing a vertex or an edge [vertex]\n"
         "  --recompute-weights       recompute the range weights every iteration [on]\n"
         "  --fixed-weights           measure the range weights once, on the input (the paper)\n"
+        "  --threads N               threads to use, >= 1 [all; the result is the same for any N]\n"
         "  -h, --help                show this help\n"
         "\nExit status: 0 success, 1 bad input or failed run, 2 usage error.\n"
         "The output is written to a temporary file and renamed, so a failed run writes nothing.\n";
@@ -138,6 +146,12 @@ std::optional<Options> parse(int argc, char** argv)
     }
     else if(a == "--recompute-weights") o.recompute_weights = true;
     else if(a == "--fixed-weights") o.recompute_weights = false;
+    else if(a == "--threads")
+    {
+      o.threads = parse_long(a, value());
+      if(o.threads < 1 || o.threads > 4096)
+        throw Usage_error("--threads expects a number from 1 to 4096");
+    }
     else if(a.size() > 1 && a[0] == '-')
       throw Usage_error("unknown option " + a);
     else
@@ -172,6 +186,14 @@ double seconds_since(Clock::time_point t)
 
 int run(const Options& o)
 {
+#if defined(CGAL_LINKED_WITH_TBB)
+  std::optional<tbb::global_control> limit;
+  if(o.threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
+#else
+  if(o.threads > 1)
+    std::cout << "note       built without TBB: --threads " << o.threads << " runs on one thread\n";
+#endif
   const fs::path in(o.input), out(o.output);
   if(!supported_extension(in))
     throw std::invalid_argument("unsupported input format '" + in.extension().string() +
@@ -202,7 +224,7 @@ int run(const Options& o)
               << " triangles\n";
 
   t = Clock::now();
-  const MD::Automatic_sigmas automatic = MD::automatic_sigmas(mesh);
+  const MD::Automatic_sigmas automatic = MD::automatic_sigmas<Concurrency>(mesh);
   const double sigma_s = o.sigma_s ? *o.sigma_s : automatic.sigma_s;
   const double sigma_c = o.sigma_c ? *o.sigma_c : automatic.sigma_c;
   const double t_sigma = seconds_since(t);
@@ -226,13 +248,13 @@ int run(const Options& o)
   auto normals = mesh.add_property_map<Mesh::Face_index, Kernel::Vector_3>("f:filtered_normal").first;
   t = Clock::now();
   if(local)
-    MD::filter_face_normals_local(mesh, normals, common);
+    MD::filter_face_normals_local<Concurrency>(mesh, normals, common);
   else
-    MD::filter_face_normals_global(mesh, normals, common);
+    MD::filter_face_normals_global<Concurrency>(mesh, normals, common);
   const double t_normals = seconds_since(t);
 
   t = Clock::now();
-  MD::update_vertex_positions(mesh, normals, common);
+  MD::update_vertex_positions<Concurrency>(mesh, normals, common);
   const double t_vertices = seconds_since(t);
   mesh.remove_property_map(normals);
 

@@ -7,6 +7,8 @@
 #include <CGAL/Eigen_matrix.h>
 #include <CGAL/Eigen_vector.h>
 
+#include <CGAL/Mesh_denoising/internal/global_cg.h>
+
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 
@@ -20,7 +22,10 @@ namespace Mesh_denoising {
 /// Eigen's Jacobi-preconditioned conjugate gradient on the lower triangle of the matrix.
 /// Unlike `CGAL::Eigen_solver_traits`, `linear_solver(B, X)` starts from the value `X` holds,
 /// so a good initial guess (the input normals, for the global scheme) saves most iterations.
-/// It is the default solver of `filter_face_normals_global()`.
+/// It is the default solver of `filter_face_normals_global()`, which recognises it and then
+/// runs the same method (Jacobi-preconditioned conjugate gradient from the input normals, the
+/// same stopping rule) itself, without assembling the matrix: matrix-free products, the three
+/// coordinates in one pass, in parallel under `CGAL::Parallel_tag`.
 class Eigen_conjugate_gradient_traits
 {
 public:
@@ -33,15 +38,22 @@ public:
   /// Creates a solver that stops at relative residual `tolerance` or after `max_iterations`
   /// iterations (0: Eigen's default, twice the system size).
   explicit Eigen_conjugate_gradient_traits(double tolerance = 1e-6, int max_iterations = 0)
-    : m_solver(std::make_shared<Solver>())
+    : m_solver(std::make_shared<Solver>()), m_tolerance(tolerance),
+      m_max_iterations(max_iterations)
   {
     m_solver->setTolerance(tolerance);
     if(max_iterations > 0)
       m_solver->setMaxIterations(max_iterations);
   }
 
-  /// The Eigen solver, e.g. to read `iterations()` and `error()` after a solve.
+  /// The Eigen solver, e.g. to read `iterations()` and `error()` after a solve through
+  /// `linear_solver()`.
   Solver& solver() { return *m_solver; }
+
+  /// The relative residual at which an iteration stops.
+  double tolerance() const { return m_tolerance; }
+  /// The largest number of iterations (0: twice the system size).
+  int max_iterations() const { return m_max_iterations; }
 
   /// Prepares to solve with `A`, which must outlive the solves. Sets `D` to 1.
   bool factor(const Matrix& A, NT& D)
@@ -63,7 +75,20 @@ public:
 
 private:
   std::shared_ptr<Solver> m_solver;
+  double m_tolerance;
+  int m_max_iterations;
 };
+
+namespace internal {
+template <>
+struct Has_matrix_free_global_solve<Eigen_conjugate_gradient_traits> : std::true_type
+{
+  static Cg_settings settings(const Eigen_conjugate_gradient_traits& s)
+  {
+    return {s.tolerance(), s.max_iterations()};
+  }
+};
+} // namespace internal
 
 } // namespace Mesh_denoising
 } // namespace CGAL

@@ -19,6 +19,7 @@ namespace Mesh_denoising {
   (`update_vertex_positions()`). The connectivity does not change; open-boundary vertices and
   constrained vertices do not move.
 
+  \tparam ConcurrencyTag as for `filter_face_normals_local()`
   \tparam TriangleMesh a model of `FaceListGraph` whose vertex point map is writable
   \param tm the triangle mesh, denoised in place
   \param np optional named parameters, in any order: all those of `filter_face_normals_local()`,
@@ -45,14 +46,16 @@ namespace Mesh_denoising {
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
   \throws as the functions it calls; `tm` is unchanged then.
 */
-template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
 bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
 
+  const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
   const internal::Settings s = internal::read_settings(np);
-  const internal::Problem p = internal::read_problem(tm, s, np, true);
+  const internal::Problem p = internal::read_problem(tm, s, np, true, exec);
   const double normal_share = s.scheme == Scheme::local ? 0.5 : 0.0;
 
   std::vector<internal::Vec3> normals;
@@ -60,19 +63,20 @@ bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::defa
   {
     if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
                                        s.recompute_weights, normals,
-                                       internal::Progress{&p.callback, 0.0, normal_share}))
+                                       internal::Progress{&p.callback, 0.0, normal_share}, exec))
       return false;
   }
   else
   {
     auto solver = internal::choose_solver(np);
-    internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, solver, normals);
+    internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, solver, normals,
+                                    exec);
   }
 
   std::vector<internal::Vec3> x = p.mesh.points;
   if(!internal::update_vertices(p.mesh, normals, s.vertex_iterations, x,
                                 internal::Progress{&p.callback, normal_share, 1.0 - normal_share},
-                                s.prevent_face_inversions))
+                                s.prevent_face_inversions, exec))
     return false;
 
   internal::write_points(tm, x, np);

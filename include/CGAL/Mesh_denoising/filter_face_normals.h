@@ -63,15 +63,18 @@ struct Automatic_sigmas
          `filter_face_normals_local()`.
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
 */
-template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
 Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
                                   const NamedParameters& np = parameters::default_values())
 {
-  internal::Problem p = internal::read_problem(tm, internal::Settings(), np, false);
+  const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
+  internal::Problem p = internal::read_problem(tm, internal::Settings(), np, false, exec);
   std::vector<internal::Vec3> normals, centroids;
-  internal::compute_face_normals_and_centroids(p.mesh, p.mesh.points, normals, centroids, nullptr);
+  internal::compute_face_normals_and_centroids(p.mesh, p.mesh.points, normals, centroids, nullptr,
+                                               exec);
   const internal::Edge_adjacent_statistics e =
-    internal::edge_adjacent_statistics(p.mesh, centroids, normals);
+    internal::edge_adjacent_statistics(p.mesh, centroids, normals, exec);
   return {internal::automatic_sigma_s(e), e.mean_centroid_distance};
 }
 
@@ -89,6 +92,9 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
 
   Cost: linear in the number of faces times the neighbourhood size, per iteration.
 
+  \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB:
+          `CGAL_LINKED_WITH_TBB`) or `CGAL::Parallel_if_available_tag`. The result is the same,
+          to the last bit, whatever the tag and the number of threads.
   \tparam TriangleMesh a model of `FaceListGraph`
   \tparam FaceNormalMap a model of `WritablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and a vector type
@@ -166,17 +172,18 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
   \throws std::invalid_argument for a parameter out of range, a non-triangle face, or a
           non-finite coordinate. Nothing is written then.
 */
-template <typename TriangleMesh, typename FaceNormalMap,
-          typename NamedParameters = parameters::Default_named_parameters>
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
 bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normals,
                                const NamedParameters& np = parameters::default_values())
 {
+  const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
   const internal::Settings s = internal::read_settings(np);
-  const internal::Problem p = internal::read_problem(tm, s, np, true);
+  const internal::Problem p = internal::read_problem(tm, s, np, true, exec);
   std::vector<internal::Vec3> normals;
   internal::Progress progress{&p.callback};
   if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
-                                     s.recompute_weights, normals, progress))
+                                     s.recompute_weights, normals, progress, exec))
     return false;
   internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
                                face_normals);
@@ -227,16 +234,17 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
   \throws std::invalid_argument as `filter_face_normals_local()` does, and for \f$ \lambda \f$
           outside (0, 1]; std::runtime_error if the solver fails. Nothing is written then.
 */
-template <typename TriangleMesh, typename FaceNormalMap,
-          typename NamedParameters = parameters::Default_named_parameters>
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
 bool filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_normals,
                                 const NamedParameters& np = parameters::default_values())
 {
+  const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
   const internal::Settings s = internal::read_settings(np);
-  const internal::Problem p = internal::read_problem(tm, s, np, true);
+  const internal::Problem p = internal::read_problem(tm, s, np, true, exec);
   auto solver = internal::choose_solver(np);
   std::vector<internal::Vec3> normals;
-  internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, solver, normals);
+  internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, solver, normals, exec);
   if(!internal::Progress{&p.callback}(1.0))
     return false;
   internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,

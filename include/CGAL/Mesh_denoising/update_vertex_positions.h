@@ -27,6 +27,7 @@ namespace Mesh_denoising {
   \tparam FaceNormalMap a model of `ReadablePropertyMap` from `face_descriptor` to a vector type
           with `x()`, `y()` and `z()`; the normals should be of unit length
   \param tm the triangle mesh, whose vertex positions are updated
+  \tparam ConcurrencyTag as for `filter_face_normals_local()`
   \param face_normals the target normal of every face, e.g. from `filter_face_normals_local()`
   \param np optional named parameters, in any order:
 
@@ -69,18 +70,19 @@ namespace Mesh_denoising {
   \throws std::invalid_argument for a parameter out of range, a non-triangle face, or a
           non-finite coordinate or normal. `tm` is unchanged then.
 */
-template <typename TriangleMesh, typename FaceNormalMap,
-          typename NamedParameters = parameters::Default_named_parameters>
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
 bool update_vertex_positions(TriangleMesh& tm, FaceNormalMap face_normals,
                              const NamedParameters& np = parameters::default_values())
 {
+  const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
   const internal::Settings s = internal::read_settings(np);
-  internal::Problem p = internal::read_problem(tm, s, np, false);
+  internal::Problem p = internal::read_problem(tm, s, np, false, exec);
   std::vector<internal::Vec3> normals;
   internal::read_face_normals(tm, face_normals, np, normals);
   std::vector<internal::Vec3> x = p.mesh.points;
   if(!internal::update_vertices(p.mesh, normals, s.vertex_iterations, x,
-                                internal::Progress{&p.callback}, s.prevent_face_inversions))
+                                internal::Progress{&p.callback}, s.prevent_face_inversions, exec))
     return false;
   internal::write_points(tm, x, np);
   return true;

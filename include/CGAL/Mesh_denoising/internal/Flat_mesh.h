@@ -10,10 +10,13 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 
+#include <CGAL/Mesh_denoising/internal/parallel.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +26,9 @@ namespace Mesh_denoising {
 namespace internal {
 
 using Index = std::uint32_t;
+
+// 1/3 as a literal (see exp_nonpositive on -frounding-math)
+constexpr double one_third = 0.33333333333333331;
 
 struct Vec3
 {
@@ -48,6 +54,35 @@ inline bool normalize(Vec3& v)
     return false;
   v = (1.0 / l) * v;
   return true;
+}
+
+// e^x for x <= 0, to about 1e-11 relative (0 below -708), without a library call: the filters
+// evaluate one per neighbour and iteration. Round-to-nearest reduction x = k ln 2 + r,
+// |r| <= ln 2 / 2, then a degree-10 Taylor polynomial of e^r and the exponent bits of 2^k.
+// The coefficients 1/n! are written out: CGAL compiles with -frounding-math, under which a
+// quotient of constants is computed at run time.
+inline double exp_nonpositive(double x)
+{
+  if(!(x > -708.0))
+    return 0.0;
+  const long long k = static_cast<long long>(x * 1.4426950408889634 - 0.5);
+  const double kd = static_cast<double>(k);
+  const double r = (x - kd * 6.93147180369123816490e-01) - kd * 1.90821492927058770002e-10;
+  double p = 2.7557319223985888e-07;
+  p = p * r + 2.7557319223985893e-06;
+  p = p * r + 2.4801587301587302e-05;
+  p = p * r + 1.9841269841269841e-04;
+  p = p * r + 1.3888888888888889e-03;
+  p = p * r + 8.3333333333333332e-03;
+  p = p * r + 4.1666666666666664e-02;
+  p = p * r + 1.6666666666666666e-01;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  const std::uint64_t bits = static_cast<std::uint64_t>(k + 1023) << 52;
+  double scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return p * scale;
 }
 
 // Compressed sparse rows: the items of row r are items[offsets[r] .. offsets[r+1]).
@@ -91,24 +126,37 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
     const Index i = static_cast<Index>(get(vim, v));
     const auto& p = get(vpm, v);
     m.points[i] = Vec3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    // an isolated vertex has no halfedge to circulate around; it has no face to follow either
-    const bool isolated = halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge();
-    m.is_fixed[i] = (isolated || get(vcm, v) || CGAL::is_border(v, tm)) ? 1 : 0;
+    if(get(vcm, v))
+      m.is_fixed[i] = 1;
   }
 
+  // A vertex is on an open boundary if one of its edges is; found from the faces' halfedges,
+  // which reaches every fan of a pinched vertex. A vertex of no face has nothing to follow and
+  // is fixed too.
+  std::vector<char> in_face(nv, 0);
   for(auto f : faces(tm))
   {
     const Index fi = static_cast<Index>(get(fim, f));
     int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, tm), tm))
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm))
     {
       if(k == 3)
         throw std::invalid_argument("Mesh_denoising: the mesh has a face that is not a triangle");
-      m.faces[fi][k++] = static_cast<Index>(get(vim, v));
+      const Index v = static_cast<Index>(get(vim, target(h, tm)));
+      m.faces[fi][k++] = v;
+      in_face[v] = 1;
+      if(CGAL::is_border(opposite(h, tm), tm))
+      {
+        m.is_fixed[v] = 1;
+        m.is_fixed[get(vim, source(h, tm))] = 1;
+      }
     }
     if(k != 3)
       throw std::invalid_argument("Mesh_denoising: the mesh has a face that is not a triangle");
   }
+  for(std::size_t v = 0; v < nv; ++v)
+    if(!in_face[v])
+      m.is_fixed[v] = 1;
 
   // vertex -> faces, by counting sort so that each row is ordered by face index
   m.vertex_faces.offsets.assign(nv + 1, 0);
@@ -125,16 +173,33 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
   return m;
 }
 
-// Face neighbourhoods N_I (shared edge) or N_II (shared vertex), the face itself excluded, in
-// increasing face index. Both are symmetric: j in N(i) iff i in N(j).
-inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood)
+// Sums over the faces that share an edge with one face, for the automatic widths.
+struct Edge_sums
 {
-  Csr n;
+  std::vector<double> centroid_distance, normal_difference; // per face
+  std::vector<Index> count;
+};
+
+// Face neighbourhoods N_I (shared edge) or N_II (shared vertex), the face itself excluded, in
+// increasing face index. Both are symmetric: j in N(i) iff i in N(j). If `sums` is given, it
+// receives, per face, the sums of |c_i - c_j| and |n_i - n_j| over its edge neighbours, whatever
+// neighbourhood is built.
+inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
+                          const Execution& exec = {}, Edge_sums* sums = nullptr,
+                          const std::vector<Vec3>* centroids = nullptr,
+                          const std::vector<Vec3>* normals = nullptr)
+{
   const std::size_t nf = m.number_of_faces();
-  n.offsets.reserve(nf + 1);
-  std::vector<Index> ring;
-  for(Index i = 0; i < nf; ++i)
+  Csr n;
+  n.offsets.assign(nf + 1, 0);
+  if(sums)
   {
+    sums->centroid_distance.assign(nf, 0.0);
+    sums->normal_difference.assign(nf, 0.0);
+    sums->count.assign(nf, 0);
+  }
+  // Calls emit(j, shares_an_edge) for each neighbour j of face i, in increasing order.
+  auto for_each_neighbor = [&](Index i, std::vector<Index>& ring, auto&& emit) {
     ring.clear();
     for(Index v : m.faces[i])
       for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
@@ -147,26 +212,73 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood)
       std::size_t b = a;
       while(b < ring.size() && ring[b] == ring[a])
         ++b;
-      if(vertex_neighborhood || b - a >= 2)
-        n.items.push_back(ring[a]);
+      emit(ring[a], b - a >= 2);
       a = b;
     }
-    n.offsets.push_back(static_cast<Index>(n.items.size()));
-  }
+  };
+  // One pass over fixed pieces of the faces, each into its own buffer, then the buffers are
+  // concatenated: the same arrays whatever the number of threads.
+  constexpr std::size_t piece = 4096;
+  const std::size_t pieces = (nf + piece - 1) / piece;
+  std::vector<std::vector<Index>> buffers(pieces);
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    std::vector<Index> ring;
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+    {
+      std::vector<Index>& items = buffers[b];
+      items.reserve(16 * piece);
+      const std::size_t end = std::min(nf, (b + 1) * piece);
+      for(std::size_t i = b * piece; i < end; ++i)
+      {
+        const std::size_t before = items.size();
+        double distance = 0, difference = 0;
+        Index edge_count = 0;
+        for_each_neighbor(Index(i), ring, [&](Index j, bool edge) {
+          if(vertex_neighborhood || edge)
+            items.push_back(j);
+          if(sums && edge)
+          {
+            distance += std::sqrt(squared_length((*centroids)[i] - (*centroids)[j]));
+            difference += std::sqrt(squared_length((*normals)[i] - (*normals)[j]));
+            ++edge_count;
+          }
+        });
+        n.offsets[i + 1] = Index(items.size() - before);
+        if(sums)
+        {
+          sums->centroid_distance[i] = distance;
+          sums->normal_difference[i] = difference;
+          sums->count[i] = edge_count;
+        }
+      }
+    }
+  }, 1);
+  for(std::size_t i = 0; i < nf; ++i)
+    n.offsets[i + 1] += n.offsets[i];
+  n.items.resize(n.offsets[nf]);
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+    {
+      std::copy(buffers[b].begin(), buffers[b].end(), n.items.begin() + n.offsets[b * piece]);
+      std::vector<Index>().swap(buffers[b]);
+    }
+  }, 1);
   return n;
 }
 
 inline void compute_face_normals_and_centroids(const Flat_mesh& m, const std::vector<Vec3>& x,
                                                std::vector<Vec3>& normals,
                                                std::vector<Vec3>& centroids,
-                                               std::vector<double>* areas)
+                                               std::vector<double>* areas,
+                                               const Execution& exec = {})
 {
   const std::size_t nf = m.number_of_faces();
   normals.resize(nf);
   centroids.resize(nf);
   if(areas)
     areas->resize(nf);
-  for(std::size_t f = 0; f < nf; ++f)
+  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+  for(std::size_t f = begin; f < end; ++f)
   {
     const Vec3& a = x[m.faces[f][0]];
     const Vec3& b = x[m.faces[f][1]];
@@ -177,8 +289,9 @@ inline void compute_face_normals_and_centroids(const Flat_mesh& m, const std::ve
     if(!normalize(n))
       n = Vec3{};
     normals[f] = n;
-    centroids[f] = (1.0 / 3.0) * (a + b + c);
+    centroids[f] = one_third * (a + b + c);
   }
+  });
 }
 
 } // namespace internal

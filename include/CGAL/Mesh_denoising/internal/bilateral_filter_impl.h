@@ -7,6 +7,7 @@
 #define CGAL_MESH_DENOISING_INTERNAL_BILATERAL_FILTER_IMPL_H
 
 #include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
+#include <CGAL/Mesh_denoising/internal/global_cg.h>
 
 #include <cmath>
 #include <functional>
@@ -47,24 +48,18 @@ struct Edge_adjacent_statistics
   double mean_normal_difference = 0; // mean |n_i - n_j|, a measure of the noise
 };
 
-// `edge_neighbors`, if given, is face_neighbors(m, false), already computed by the caller.
-inline Edge_adjacent_statistics edge_adjacent_statistics(const Flat_mesh& m,
-                                                         const std::vector<Vec3>& centroids,
-                                                         const std::vector<Vec3>& normals,
-                                                         const Csr* edge_neighbors = nullptr)
+// The means, from the per-face sums (added in face order, so that the result does not depend on
+// the number of threads).
+inline Edge_adjacent_statistics edge_adjacent_statistics(const Edge_sums& sums)
 {
-  const Csr own = edge_neighbors ? Csr() : face_neighbors(m, false);
-  const Csr& nb = edge_neighbors ? *edge_neighbors : own;
   double distance = 0, difference = 0;
   std::size_t count = 0;
-  for(std::size_t i = 0; i < nb.rows(); ++i)
-    for(Index k = nb.begin(i); k < nb.end(i); ++k)
-    {
-      const Index j = nb.items[k];
-      distance += std::sqrt(squared_length(centroids[i] - centroids[j]));
-      difference += std::sqrt(squared_length(normals[i] - normals[j]));
-      ++count;
-    }
+  for(std::size_t i = 0; i < sums.count.size(); ++i)
+  {
+    distance += sums.centroid_distance[i];
+    difference += sums.normal_difference[i];
+    count += sums.count[i];
+  }
   Edge_adjacent_statistics e;
   if(count > 0)
   {
@@ -72,6 +67,16 @@ inline Edge_adjacent_statistics edge_adjacent_statistics(const Flat_mesh& m,
     e.mean_normal_difference = difference / double(count);
   }
   return e;
+}
+
+inline Edge_adjacent_statistics edge_adjacent_statistics(const Flat_mesh& m,
+                                                         const std::vector<Vec3>& centroids,
+                                                         const std::vector<Vec3>& normals,
+                                                         const Execution& exec = {})
+{
+  Edge_sums sums;
+  face_neighbors(m, false, exec, &sums, &centroids, &normals);
+  return edge_adjacent_statistics(sums);
 }
 
 // sigma_s when the caller gives none: it grows with the noise, measured as the mean normal
@@ -83,54 +88,71 @@ inline double automatic_sigma_s(const Edge_adjacent_statistics& e)
 }
 
 // The parts of omega_ij that do not change with the normals: S_j * W_c (Eq. 3 and 5).
-inline std::vector<double> spatial_weights(const Normal_field& field, double sigma_c)
+inline std::vector<double> spatial_weights(const Normal_field& field, double sigma_c,
+                                           const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
   std::vector<double> w(nb.items.size());
   const double inv = 1.0 / (2.0 * sigma_c * sigma_c);
-  for(std::size_t i = 0; i < nb.rows(); ++i)
-    for(Index k = nb.begin(i); k < nb.end(i); ++k)
-    {
-      const Index j = nb.items[k];
-      w[k] = field.areas[j] * std::exp(-squared_length(field.centroids[i] - field.centroids[j]) * inv);
-    }
+  for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i)
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+      {
+        const Index j = nb.items[k];
+        w[k] = field.areas[j] *
+               exp_nonpositive(-squared_length(field.centroids[i] - field.centroids[j]) * inv);
+      }
+  });
   return w;
 }
 
 // omega_ij = S_j * W_c * W_s, with the range term W_s of Eq. 4 measured on `normals`.
 inline void bilateral_weights(const Csr& nb, const std::vector<double>& spatial,
                               const std::vector<Vec3>& normals, double sigma_s,
-                              std::vector<double>& w)
+                              std::vector<double>& w, const Execution& exec = {})
 {
   w.resize(spatial.size());
   const double inv = 1.0 / (2.0 * sigma_s * sigma_s);
-  for(std::size_t i = 0; i < nb.rows(); ++i)
-    for(Index k = nb.begin(i); k < nb.end(i); ++k)
-      w[k] = spatial[k] * std::exp(-squared_length(normals[i] - normals[nb.items[k]]) * inv);
+  for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i)
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+        w[k] = spatial[k] * exp_nonpositive(-squared_length(normals[i] - normals[nb.items[k]]) * inv);
+  });
 }
 
 // Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j), starting from the
-// input normals with the weights `w` measured on them. With `recompute_weights`, `w` is measured
-// again on the current normals before each later iteration. A face whose weights sum to zero
-// keeps its normal. Returns false if cancelled.
+// input normals. With `recompute_weights`, omega is measured on the current normals in every
+// iteration, inside the same loop (the first iteration's are those of the input normals), and
+// `w` is not read; otherwise `w` holds the weights measured on the input normals. A face whose
+// weights sum to zero keeps its normal. Returns false if cancelled.
 inline bool iterate_local(const Normal_field& field, const std::vector<double>& spatial,
-                          std::vector<double>& w, double sigma_s, unsigned iterations,
-                          bool recompute_weights, std::vector<Vec3>& out, const Progress& progress)
+                          const std::vector<double>& w, double sigma_s, unsigned iterations,
+                          bool recompute_weights, std::vector<Vec3>& out, const Progress& progress,
+                          const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
   out = field.normals;
   std::vector<Vec3> next(out.size());
+  const double inv = 1.0 / (2.0 * sigma_s * sigma_s);
   for(unsigned it = 0; it < iterations; ++it)
   {
-    if(recompute_weights && it > 0)
-      bilateral_weights(nb, spatial, out, sigma_s, w);
-    for(std::size_t i = 0; i < nb.rows(); ++i)
-    {
-      Vec3 sum;
-      for(Index k = nb.begin(i); k < nb.end(i); ++k)
-        sum += w[k] * out[nb.items[k]];
-      next[i] = normalize(sum) ? sum : out[i];
-    }
+    for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
+      for(std::size_t i = begin; i < end; ++i)
+      {
+        Vec3 sum;
+        const Vec3 ni = out[i];
+        if(recompute_weights)
+          for(Index k = nb.begin(i); k < nb.end(i); ++k)
+          {
+            const Vec3& nj = out[nb.items[k]];
+            sum += (spatial[k] * exp_nonpositive(-squared_length(ni - nj) * inv)) * nj;
+          }
+        else
+          for(Index k = nb.begin(i); k < nb.end(i); ++k)
+            sum += w[k] * out[nb.items[k]];
+        next[i] = normalize(sum) ? sum : ni;
+      }
+    });
     out.swap(next);
     if(!progress(double(it + 1) / double(iterations)))
       return false;
@@ -140,12 +162,15 @@ inline bool iterate_local(const Normal_field& field, const std::vector<double>& 
 
 inline bool filter_normals_local(const Normal_field& field, double sigma_s, double sigma_c,
                                  unsigned iterations, bool recompute_weights,
-                                 std::vector<Vec3>& out, const Progress& progress)
+                                 std::vector<Vec3>& out, const Progress& progress,
+                                 const Execution& exec = {})
 {
-  const std::vector<double> spatial = spatial_weights(field, sigma_c);
+  const std::vector<double> spatial = spatial_weights(field, sigma_c, exec);
   std::vector<double> w;
-  bilateral_weights(field.neighbors, spatial, field.normals, sigma_s, w);
-  return iterate_local(field, spatial, w, sigma_s, iterations, recompute_weights, out, progress);
+  if(!recompute_weights)
+    bilateral_weights(field.neighbors, spatial, field.normals, sigma_s, w, exec);
+  return iterate_local(field, spatial, w, sigma_s, iterations, recompute_weights, out, progress,
+                       exec);
 }
 
 // The weights of Scheme II: W, the bilateral weights row-normalised (a row without weight gets
@@ -157,14 +182,16 @@ struct Global_weights
   std::vector<double> A;
 };
 
-inline Global_weights global_weights(const Normal_field& field, double sigma_s, double sigma_c)
+inline Global_weights global_weights(const Normal_field& field, double sigma_s, double sigma_c,
+                                     const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
   const std::size_t n = nb.rows();
   Global_weights g;
-  bilateral_weights(nb, spatial_weights(field, sigma_c), field.normals, sigma_s, g.W);
+  bilateral_weights(nb, spatial_weights(field, sigma_c, exec), field.normals, sigma_s, g.W, exec);
   g.has_row.assign(n, 0);
-  for(std::size_t i = 0; i < n; ++i)
+  for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
+  for(std::size_t i = begin; i < end; ++i)
   {
     double s = 0;
     for(Index k = nb.begin(i); k < nb.end(i); ++k)
@@ -176,6 +203,7 @@ inline Global_weights global_weights(const Normal_field& field, double sigma_s, 
         g.W[k] /= s;
     }
   }
+  });
   double mean_area = 0;
   for(double a : field.areas)
     mean_area += a;
@@ -273,14 +301,40 @@ void solve_global(const Normal_field& field, const Global_weights& g, double lam
 
 // Scheme II, Eq. 7-10: solve [(1 - lambda) M^T A M + lambda A] N = lambda A N0, then normalise.
 // `Solver` models CGAL's SparseLinearAlgebraWithFactorTraits_d.
+// The default solver (Eigen_conjugate_gradient_traits) is run here, matrix-free (global_cg.h);
+// any other goes through its traits with the assembled matrix.
 template <typename Solver>
 void filter_normals_global(const Normal_field& field, double sigma_s, double sigma_c, double lambda,
-                           Solver& solver, std::vector<Vec3>& out)
+                           Solver& solver, std::vector<Vec3>& out, const Execution& exec = {})
 {
-  const Global_weights g = global_weights(field, sigma_s, sigma_c);
-  typename Solver::Matrix P(static_cast<int>(field.normals.size()));
-  assemble_global_matrix(field.neighbors, g, lambda, P);
-  solve_global(field, g, lambda, solver, P, out);
+  out.clear();
+  if(field.normals.empty()) // no system to solve (and a solver's matrix may not be empty)
+    return;
+  const Global_weights g = global_weights(field, sigma_s, sigma_c, exec);
+  if constexpr(Has_matrix_free_global_solve<Solver>::value)
+  {
+    const std::size_t n = field.normals.size();
+    Global_operator P(field.neighbors, g.W, g.has_row, g.A, lambda, exec);
+    std::vector<Vec3> B(n);
+    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        B[i] = (lambda * g.A[i]) * field.normals[i];
+    });
+    out = field.normals; // the warm start
+    if(!solve_with_cg(P, B, out, Has_matrix_free_global_solve<Solver>::settings(solver), exec))
+      throw std::runtime_error("Mesh_denoising: the sparse solver failed on the global system");
+    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        if(!normalize(out[i]) || !std::isfinite(out[i].x + out[i].y + out[i].z))
+          out[i] = field.normals[i];
+    });
+  }
+  else
+  {
+    typename Solver::Matrix P(static_cast<int>(field.normals.size()));
+    assemble_global_matrix(field.neighbors, g, lambda, P);
+    solve_global(field, g, lambda, solver, P, out);
+  }
 }
 
 // Scales down the steps of the vertices of faces that the step would invert (turn their normal
@@ -325,18 +379,21 @@ inline void limit_steps(const Flat_mesh& m, const std::vector<Vec3>& x, std::vec
 // inverts a face (see limit_steps). Returns false if cancelled.
 inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
                             unsigned iterations, std::vector<Vec3>& x, const Progress& progress,
-                            bool prevent_inversions = false)
+                            bool prevent_inversions = false, const Execution& exec = {})
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
   std::vector<Vec3> centroids(nf), step(nv);
   for(unsigned it = 0; it < iterations; ++it)
   {
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      const auto& t = m.faces[f];
-      centroids[f] = (1.0 / 3.0) * (x[t[0]] + x[t[1]] + x[t[2]]);
-    }
-    for(std::size_t v = 0; v < nv; ++v)
+    for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end; ++f)
+      {
+        const auto& t = m.faces[f];
+        centroids[f] = one_third * (x[t[0]] + x[t[1]] + x[t[2]]);
+      }
+    });
+    for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t v = begin; v < end; ++v)
     {
       const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
       Vec3 d;
@@ -351,10 +408,13 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
       }
       step[v] = d;
     }
+    });
     if(prevent_inversions)
       limit_steps(m, x, step);
-    for(std::size_t v = 0; v < nv; ++v)
-      x[v] += step[v];
+    for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t v = begin; v < end; ++v)
+        x[v] += step[v];
+    });
     if(!progress(double(it + 1) / double(iterations)))
       return false;
   }

@@ -126,7 +126,7 @@ struct Problem
 
 template <typename TriangleMesh, typename NamedParameters>
 Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParameters& np,
-                     bool need_field)
+                     bool need_field, const Execution& exec = {})
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -149,7 +149,8 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
     return p;
 
   Normal_field& f = p.field;
-  compute_face_normals_and_centroids(p.mesh, p.mesh.points, f.normals, f.centroids, &f.areas);
+  compute_face_normals_and_centroids(p.mesh, p.mesh.points, f.normals, f.centroids, &f.areas,
+                                     exec);
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_area_t>::value)
   {
     const auto fam = get_parameter(np, internal_np::face_area);
@@ -161,19 +162,18 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
       f.areas[get(fim, fd)] = a;
     }
   }
-  f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex);
-  if(!(s.sigma_s > 0 && s.sigma_c > 0))
+  // the automatic widths come from the edge neighbours, found in the same pass
+  const bool automatic = !(s.sigma_s > 0 && s.sigma_c > 0);
+  Edge_sums sums;
+  f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
+                               automatic ? &sums : nullptr, &f.centroids, &f.normals);
+  p.sigma_s = s.sigma_s;
+  p.sigma_c = s.sigma_c;
+  if(automatic)
   {
-    const Edge_adjacent_statistics e = edge_adjacent_statistics(
-      p.mesh, f.centroids, f.normals,
-      s.neighborhood == Face_neighborhood::edge ? &f.neighbors : nullptr);
+    const Edge_adjacent_statistics e = edge_adjacent_statistics(sums);
     p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(e);
     p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
-  }
-  else
-  {
-    p.sigma_s = s.sigma_s;
-    p.sigma_c = s.sigma_c;
   }
   if(!(p.sigma_c > 0))
     p.sigma_c = 1; // no two faces share an edge: the spatial term is irrelevant

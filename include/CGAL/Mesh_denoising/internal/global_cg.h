@@ -1,0 +1,236 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Scheme II without an assembled matrix: Jacobi-preconditioned conjugate gradient on
+// P = (1 - lambda) M^T A M + lambda A, M = I - W, for the three coordinates at once.
+
+#ifndef CGAL_MESH_DENOISING_INTERNAL_GLOBAL_CG_H
+#define CGAL_MESH_DENOISING_INTERNAL_GLOBAL_CG_H
+
+#include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
+#include <CGAL/Mesh_denoising/internal/parallel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+struct Cg_settings
+{
+  double tolerance = 1e-6;
+  int max_iterations = 0; // 0: twice the system size
+};
+
+// True for a solver whose systems the package solves itself (see Eigen_conjugate_gradient_traits).
+template <typename Solver>
+struct Has_matrix_free_global_solve : std::false_type
+{
+};
+
+// Sums f(i) over [0, n) for the three coordinates, by fixed pieces added in order: the same bits
+// whatever the number of threads.
+template <typename F>
+std::array<double, 3> deterministic_sum(const Execution& exec, std::size_t n, const F& f)
+{
+  constexpr std::size_t piece = 4096;
+  const std::size_t pieces = (n + piece - 1) / piece;
+  std::vector<std::array<double, 3>> partial(pieces, {0.0, 0.0, 0.0});
+  for_blocks(exec, pieces, [&](std::size_t b0, std::size_t b1) {
+    for(std::size_t b = b0; b < b1; ++b)
+    {
+      std::array<double, 3> s{0.0, 0.0, 0.0};
+      const std::size_t end = std::min(n, (b + 1) * piece);
+      for(std::size_t i = b * piece; i < end; ++i)
+      {
+        const std::array<double, 3> v = f(i);
+        s[0] += v[0];
+        s[1] += v[1];
+        s[2] += v[2];
+      }
+      partial[b] = s;
+    }
+  }, 1);
+  std::array<double, 3> total{0.0, 0.0, 0.0};
+  for(const auto& s : partial)
+  {
+    total[0] += s[0];
+    total[1] += s[1];
+    total[2] += s[2];
+  }
+  return total;
+}
+
+inline double& coordinate(Vec3& v, int c) { return c == 0 ? v.x : (c == 1 ? v.y : v.z); }
+inline double coordinate(const Vec3& v, int c) { return c == 0 ? v.x : (c == 1 ? v.y : v.z); }
+
+// The operator P of the global scheme, applied without forming it.
+class Global_operator
+{
+public:
+  // W: the row-normalised weights aligned with `nb`; has_row: the faces with a smoothness
+  // equation (M's other rows are zero); A: the data weights.
+  Global_operator(const Csr& nb, const std::vector<double>& W, const std::vector<char>& has_row,
+                  const std::vector<double>& A, double lambda, const Execution& exec)
+    : m_nb(nb), m_W(W), m_has_row(has_row), m_A(A), m_lambda(lambda), m_exec(exec)
+  {
+    const std::size_t n = nb.rows();
+    // Wt[k], k in row j pointing to i: W_ij, the weight of j in row i (rows are sorted, and the
+    // pattern is symmetric)
+    m_Wt.resize(nb.items.size());
+    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+      for(std::size_t j = b; j < e; ++j)
+        for(Index k = nb.begin(j); k < nb.end(j); ++k)
+        {
+          const Index i = nb.items[k];
+          const auto first = nb.items.begin() + nb.begin(i), last = nb.items.begin() + nb.end(i);
+          const auto at = std::lower_bound(first, last, Index(j));
+          m_Wt[k] = (at != last && *at == Index(j)) ? W[std::size_t(at - nb.items.begin())] : 0.0;
+        }
+    });
+    m_diagonal.resize(n);
+    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+      for(std::size_t j = b; j < e; ++j)
+      {
+        double d = m_has_row[j] ? m_A[j] : 0.0;
+        for(Index k = nb.begin(j); k < nb.end(j); ++k)
+        {
+          const Index i = nb.items[k];
+          if(m_has_row[i])
+            d += m_A[i] * m_Wt[k] * m_Wt[k];
+        }
+        m_diagonal[j] = (1.0 - lambda) * d + lambda * m_A[j];
+      }
+    });
+    m_t.resize(n);
+  }
+
+  const std::vector<double>& diagonal() const { return m_diagonal; }
+
+  // y = P x
+  void apply(const std::vector<Vec3>& x, std::vector<Vec3>& y)
+  {
+    const std::size_t n = m_nb.rows();
+    y.resize(n);
+    for_blocks(m_exec, n, [&](std::size_t b, std::size_t e) { // t = A M x
+      for(std::size_t i = b; i < e; ++i)
+      {
+        if(!m_has_row[i])
+        {
+          m_t[i] = Vec3{};
+          continue;
+        }
+        Vec3 s = x[i];
+        for(Index k = m_nb.begin(i); k < m_nb.end(i); ++k)
+          s += (-m_W[k]) * x[m_nb.items[k]];
+        m_t[i] = m_A[i] * s;
+      }
+    });
+    const double smooth = 1.0 - m_lambda;
+    for_blocks(m_exec, n, [&](std::size_t b, std::size_t e) { // y = (1 - l) M^T t + l A x
+      for(std::size_t j = b; j < e; ++j)
+      {
+        Vec3 s = m_t[j];
+        for(Index k = m_nb.begin(j); k < m_nb.end(j); ++k)
+          s += (-m_Wt[k]) * m_t[m_nb.items[k]];
+        y[j] = smooth * s + (m_lambda * m_A[j]) * x[j];
+      }
+    });
+  }
+
+private:
+  const Csr& m_nb;
+  const std::vector<double>& m_W;
+  const std::vector<char>& m_has_row;
+  const std::vector<double>& m_A;
+  double m_lambda;
+  Execution m_exec;
+  std::vector<double> m_Wt, m_diagonal;
+  std::vector<Vec3> m_t;
+};
+
+// Solves P X = B for the three coordinates, from the guess in X, with the stopping rule of
+// Eigen::ConjugateGradient (|r|^2 < tolerance^2 |b|^2, each coordinate on its own). Returns
+// false if a coordinate did not converge within the iterations allowed.
+inline bool solve_with_cg(Global_operator& P, const std::vector<Vec3>& B, std::vector<Vec3>& X,
+                          const Cg_settings& settings, const Execution& exec)
+{
+  const std::size_t n = B.size();
+  const std::vector<double>& d = P.diagonal();
+  const int max_iterations = settings.max_iterations > 0 ? settings.max_iterations : int(2 * n);
+  auto dot3 = [&](const std::vector<Vec3>& u, const std::vector<Vec3>& v) {
+    return deterministic_sum(exec, n, [&](std::size_t i) {
+      return std::array<double, 3>{u[i].x * v[i].x, u[i].y * v[i].y, u[i].z * v[i].z};
+    });
+  };
+  const std::array<double, 3> rhs2 = dot3(B, B);
+  std::array<bool, 3> active{};
+  std::array<double, 3> threshold{};
+  for(int c = 0; c < 3; ++c)
+  {
+    threshold[c] = settings.tolerance * settings.tolerance * rhs2[c];
+    active[c] = rhs2[c] > 0;
+    if(!active[c]) // Eigen's answer to a zero right-hand side
+      for(Vec3& x : X)
+        coordinate(x, c) = 0;
+  }
+  std::vector<Vec3> r(n), z(n), p(n), q(n);
+  P.apply(X, q);
+  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+    {
+      r[i] = B[i] - q[i];
+      z[i] = (1.0 / d[i]) * r[i];
+      p[i] = z[i];
+    }
+  });
+  std::array<double, 3> r2 = dot3(r, r), abs_new = dot3(r, z);
+  for(int c = 0; c < 3; ++c)
+    if(active[c] && r2[c] < threshold[c])
+      active[c] = false;
+  for(int it = 0; it < max_iterations && (active[0] || active[1] || active[2]); ++it)
+  {
+    P.apply(p, q);
+    const std::array<double, 3> pq = dot3(p, q);
+    std::array<double, 3> alpha{};
+    for(int c = 0; c < 3; ++c)
+      alpha[c] = active[c] ? abs_new[c] / pq[c] : 0.0;
+    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        for(int c = 0; c < 3; ++c)
+          if(active[c])
+          {
+            coordinate(X[i], c) += alpha[c] * coordinate(p[i], c);
+            coordinate(r[i], c) -= alpha[c] * coordinate(q[i], c);
+            coordinate(z[i], c) = coordinate(r[i], c) / d[i];
+          }
+    });
+    r2 = dot3(r, r);
+    const std::array<double, 3> rz = dot3(r, z);
+    std::array<double, 3> beta{};
+    for(int c = 0; c < 3; ++c)
+    {
+      if(active[c] && r2[c] < threshold[c])
+        active[c] = false;
+      beta[c] = active[c] ? rz[c] / abs_new[c] : 0.0;
+      abs_new[c] = rz[c];
+    }
+    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        for(int c = 0; c < 3; ++c)
+          if(active[c])
+            coordinate(p[i], c) = coordinate(z[i], c) + beta[c] * coordinate(p[i], c);
+    });
+  }
+  return !(active[0] || active[1] || active[2]);
+}
+
+} // namespace internal
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_INTERNAL_GLOBAL_CG_H

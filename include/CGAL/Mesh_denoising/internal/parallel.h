@@ -1,0 +1,73 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Loops over faces or vertices, run by TBB when the caller asked for CGAL::Parallel_tag.
+// Every loop body writes only the items of its own range and reads what earlier loops wrote, so
+// the result does not depend on the number of threads or on how the range is split.
+
+#ifndef CGAL_MESH_DENOISING_INTERNAL_PARALLEL_H
+#define CGAL_MESH_DENOISING_INTERNAL_PARALLEL_H
+
+#include <CGAL/tags.h>
+
+#if defined(CGAL_LINKED_WITH_TBB)
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <cstddef>
+#include <type_traits>
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+// How the kernels run: sequentially, or split over TBB's threads.
+struct Execution
+{
+  bool parallel = false;
+};
+
+template <typename ConcurrencyTag>
+Execution execution_of()
+{
+  static_assert(std::is_same<ConcurrencyTag, CGAL::Sequential_tag>::value ||
+                  std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value ||
+                  std::is_same<ConcurrencyTag, CGAL::Parallel_if_available_tag>::value,
+                "ConcurrencyTag must be CGAL::Sequential_tag, CGAL::Parallel_tag or "
+                "CGAL::Parallel_if_available_tag");
+#if defined(CGAL_LINKED_WITH_TBB)
+  return Execution{!std::is_same<ConcurrencyTag, CGAL::Sequential_tag>::value};
+#else
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "CGAL::Parallel_tag needs TBB (CGAL_LINKED_WITH_TBB): link with "
+                "CGAL::TBB_support, or use CGAL::Parallel_if_available_tag");
+  return Execution{false};
+#endif
+}
+
+// Calls body(begin, end) on pieces of [0, n) that cover it once; a piece has at least `grain`
+// items, unless it is the only one.
+template <typename Body>
+void for_blocks(const Execution& e, std::size_t n, const Body& body, std::size_t grain = 2048)
+{
+#if defined(CGAL_LINKED_WITH_TBB)
+  if(e.parallel && n > grain)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+    return;
+  }
+#else
+  (void)e;
+  (void)grain;
+#endif
+  if(n > 0)
+    body(std::size_t(0), n);
+}
+
+} // namespace internal
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_INTERNAL_PARALLEL_H
