@@ -145,8 +145,7 @@ int main(int argc, char** argv)
       std::vector<double> spatial, w;
       stage("weights", [&] {
         spatial = MDI::spatial_weights(p.field, p.sigma_c, exec);
-        if(!s.recompute_weights)
-          MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, p.sigma_s, w, exec);
+        MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, p.sigma_s, w, exec);
       });
       stage("normal filtering", [&] {
         MDI::iterate_local(p.field, spatial, w, p.sigma_s, s.normal_iterations,

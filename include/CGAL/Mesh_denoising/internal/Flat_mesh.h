@@ -56,33 +56,45 @@ inline bool normalize(Vec3& v)
   return true;
 }
 
-// e^x for x <= 0, to about 1e-11 relative (0 below -708), without a library call: the filters
-// evaluate one per neighbour and iteration. Round-to-nearest reduction x = k ln 2 + r,
-// |r| <= ln 2 / 2, then a degree-10 Taylor polynomial of e^r and the exponent bits of 2^k.
-// The coefficients 1/n! are written out: CGAL compiles with -frounding-math, under which a
-// quotient of constants is computed at run time.
+// e^x for x <= 0, to about 1e-15 relative (0 below -708), without a library call: the filters
+// evaluate one per neighbour and iteration. x = (64 m + j) ln2/64 + r with |r| <= ln2/128, so
+// e^x = 2^m 2^(j/64) e^r: the exponent bits, a table of 2^(j/64), and a degree-4 Taylor
+// polynomial of e^r. The constants are written out: CGAL compiles with -frounding-math, under
+// which a quotient of constants would be computed at run time.
 inline double exp_nonpositive(double x)
 {
+  static constexpr double two_to_j_64[64] = {
+    1.0, 1.0108892860517005, 1.0218971486541166, 1.0330248790212284,
+    1.0442737824274138, 1.0556451783605572, 1.0671404006768237, 1.0787607977571199,
+    1.0905077326652577, 1.102382583307841, 1.1143867425958924, 1.1265216186082418,
+    1.1387886347566916, 1.1511892299529827, 1.1637248587775775, 1.1763969916502812,
+    1.189207115002721, 1.202156731452703, 1.215247359980469, 1.22848053610687,
+    1.241857812073484, 1.255380757024691, 1.2690509571917332, 1.2828700160787783,
+    1.2968395546510096, 1.3109612115247644, 1.3252366431597413, 1.339667524053303,
+    1.3542555469368927, 1.3690024229745905, 1.383909881963832, 1.3989796725383112,
+    1.4142135623730951, 1.42961333839197, 1.4451808069770467, 1.460917794180647,
+    1.4768261459394993, 1.4929077282912648, 1.5091644275934228, 1.5255981507445384,
+    1.5422108254079407, 1.559004400237837, 1.5759808451078865, 1.593142151342267,
+    1.6104903319492543, 1.6280274218573478, 1.645755478153965, 1.6636765803267364,
+    1.681792830507429, 1.7001063537185235, 1.718619298122478, 1.7373338352737062,
+    1.7562521603732995, 1.7753764925265212, 1.7947090750031072, 1.8142521755003989,
+    1.8340080864093424, 1.8539791250833855, 1.8741676341103, 1.8945759815869656,
+    1.9152065613971474, 1.9360617934922943, 1.9571441241754002, 1.978456026387951,
+  };
   if(!(x > -708.0))
     return 0.0;
-  const long long k = static_cast<long long>(x * 1.4426950408889634 - 0.5);
+  const long long k = static_cast<long long>(x * 92.33248261689366 - 0.5); // round(x 64 / ln2)
   const double kd = static_cast<double>(k);
-  const double r = (x - kd * 6.93147180369123816490e-01) - kd * 1.90821492927058770002e-10;
-  double p = 2.7557319223985888e-07;
-  p = p * r + 2.7557319223985893e-06;
-  p = p * r + 2.4801587301587302e-05;
-  p = p * r + 1.9841269841269841e-04;
-  p = p * r + 1.3888888888888889e-03;
-  p = p * r + 8.3333333333333332e-03;
-  p = p * r + 4.1666666666666664e-02;
-  p = p * r + 1.6666666666666666e-01;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  p = p * r + 1.0;
-  const std::uint64_t bits = static_cast<std::uint64_t>(k + 1023) << 52;
+  // ln2/64 in two parts; the first has trailing zero bits, so k times it is exact
+  const double r = (x - kd * 0.010830424260348082) - kd * 4.3590106387089914e-10;
+  const long long j = k & 63;
+  const long long m = (k - j) / 64;
+  const double p =
+    1.0 + r * (1.0 + r * (0.5 + r * (1.6666666666666666e-01 + r * 4.1666666666666664e-02)));
+  const std::uint64_t bits = static_cast<std::uint64_t>(m + 1023) << 52;
   double scale;
   std::memcpy(&scale, &bits, sizeof scale);
-  return p * scale;
+  return scale * (two_to_j_64[j] * p);
 }
 
 // Compressed sparse rows: the items of row r are items[offsets[r] .. offsets[r+1]).

@@ -121,36 +121,29 @@ inline void bilateral_weights(const Csr& nb, const std::vector<double>& spatial,
 }
 
 // Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j), starting from the
-// input normals. With `recompute_weights`, omega is measured on the current normals in every
-// iteration, inside the same loop (the first iteration's are those of the input normals), and
-// `w` is not read; otherwise `w` holds the weights measured on the input normals. A face whose
-// weights sum to zero keeps its normal. Returns false if cancelled.
+// input normals with the weights `w` measured on them. With `recompute_weights`, `w` is measured
+// again on the current normals before each later iteration. (A separate streaming pass for the
+// weights measured faster than computing them inside the gather loop.) A face whose weights sum
+// to zero keeps its normal. Returns false if cancelled.
 inline bool iterate_local(const Normal_field& field, const std::vector<double>& spatial,
-                          const std::vector<double>& w, double sigma_s, unsigned iterations,
+                          std::vector<double>& w, double sigma_s, unsigned iterations,
                           bool recompute_weights, std::vector<Vec3>& out, const Progress& progress,
                           const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
   out = field.normals;
   std::vector<Vec3> next(out.size());
-  const double inv = 1.0 / (2.0 * sigma_s * sigma_s);
   for(unsigned it = 0; it < iterations; ++it)
   {
+    if(recompute_weights && it > 0)
+      bilateral_weights(nb, spatial, out, sigma_s, w, exec);
     for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
       for(std::size_t i = begin; i < end; ++i)
       {
         Vec3 sum;
-        const Vec3 ni = out[i];
-        if(recompute_weights)
-          for(Index k = nb.begin(i); k < nb.end(i); ++k)
-          {
-            const Vec3& nj = out[nb.items[k]];
-            sum += (spatial[k] * exp_nonpositive(-squared_length(ni - nj) * inv)) * nj;
-          }
-        else
-          for(Index k = nb.begin(i); k < nb.end(i); ++k)
-            sum += w[k] * out[nb.items[k]];
-        next[i] = normalize(sum) ? sum : ni;
+        for(Index k = nb.begin(i); k < nb.end(i); ++k)
+          sum += w[k] * out[nb.items[k]];
+        next[i] = normalize(sum) ? sum : out[i];
       }
     });
     out.swap(next);
@@ -167,8 +160,7 @@ inline bool filter_normals_local(const Normal_field& field, double sigma_s, doub
 {
   const std::vector<double> spatial = spatial_weights(field, sigma_c, exec);
   std::vector<double> w;
-  if(!recompute_weights)
-    bilateral_weights(field.neighbors, spatial, field.normals, sigma_s, w, exec);
+  bilateral_weights(field.neighbors, spatial, field.normals, sigma_s, w, exec);
   return iterate_local(field, spatial, w, sigma_s, iterations, recompute_weights, out, progress,
                        exec);
 }
