@@ -6,3 +6,6 @@ target_link_libraries(accuracy PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DEN
 
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENOISING_TBB_TARGET})
+
+# The machine's limits (bandwidth, load latency, a plain gather): no CGAL.
+add_executable(machine machine.cpp)

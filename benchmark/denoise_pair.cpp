@@ -2,7 +2,9 @@
 //   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S (automatic)] [--normal-iterations K]
 //                [--vertex-iterations T] [--lambda L] [--neighborhood vertex|edge]
 //                [--recompute-weights | --fixed-weights] [--prevent-inversions]
-//                [--solver cg|ldlt] [--repeat N]
+//                [--solver cg|eigen-cg|ldlt] [--repeat N]
+//   cg: the default (matrix-free); eigen-cg: the same method through the solver traits, on the
+//   assembled matrix with Eigen's ConjugateGradient; ldlt: Eigen's SimplicialLDLT
 // Prints one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
 // time of the library call (no I/O) over N runs.
 #include <CGAL/Eigen_solver_traits.h>
@@ -26,6 +28,11 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace MD = CGAL::Mesh_denoising;
 using Cholesky = CGAL::Eigen_solver_traits<
   Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+// A type of its own, so that the package does not recognise it and goes through the traits.
+struct Assembled_cg : CGAL::Mesh_denoising::Eigen_conjugate_gradient_traits
+{
+  using Eigen_conjugate_gradient_traits::Eigen_conjugate_gradient_traits;
+};
 
 int main(int argc, char** argv)
 {
@@ -81,6 +88,8 @@ int main(int argc, char** argv)
     const auto t = std::chrono::steady_clock::now();
     if(solver == "ldlt")
       MD::denoise_mesh(m, np.sparse_linear_solver(Cholesky()));
+    else if(solver == "eigen-cg")
+      MD::denoise_mesh(m, np.sparse_linear_solver(Assembled_cg()));
     else
       MD::denoise_mesh(m, np);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());

@@ -9,7 +9,8 @@
 // iterations with the range weights recomputed each time (local; --fixed-weights 1: measured
 // once) or lambda = 0.01 (global), and 10 vertex iterations, on T threads (default 1; with
 // CGAL::Parallel_if_available_tag, so T > 1 needs TBB). Prints CSV rows
-//   label,faces,scheme,stage,seconds,rss_after_load_mb,peak_rss_mb
+//   label,faces,scheme,threads,stage,seconds,rss_after_load_mb,peak_rss_mb
+// (scheme: local, local-fixed or global)
 // with the median over R runs of each stage, then of the whole library call (`denoise_mesh`,
 // stage "library call"), which is what a user's program pays.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -144,8 +145,13 @@ int main(int argc, char** argv)
     {
       std::vector<double> spatial, w;
       stage("weights", [&] {
-        spatial = MDI::spatial_weights(p.field, p.sigma_c, exec);
-        MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, p.sigma_s, w, exec);
+        if(s.recompute_weights)
+        {
+          spatial = MDI::spatial_weights(p.field, p.sigma_c, exec);
+          MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, p.sigma_s, w, exec);
+        }
+        else
+          w = MDI::input_weights(p.field, p.sigma_s, p.sigma_c, exec);
       });
       stage("normal filtering", [&] {
         MDI::iterate_local(p.field, spatial, w, p.sigma_s, s.normal_iterations,
@@ -193,6 +199,7 @@ int main(int argc, char** argv)
   std::sort(call.begin(), call.end());
 
   const double peak = peak_mb();
+  const std::string variant = scheme == "local" && fixed_weights ? "local-fixed" : scheme;
   double total = 0;
   for(const std::string& name : order)
   {
@@ -200,12 +207,12 @@ int main(int argc, char** argv)
     std::sort(t.begin(), t.end());
     const double median = t[t.size() / 2];
     total += median;
-    std::printf("%s,%zu,%s,%s,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh), scheme.c_str(),
-                name.c_str(), median, rss_loaded, peak);
+    std::printf("%s,%zu,%s,%d,%s,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh), variant.c_str(),
+                threads, name.c_str(), median, rss_loaded, peak);
   }
-  std::printf("%s,%zu,%s,total,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh), scheme.c_str(),
-              total, rss_loaded, peak);
-  std::printf("%s,%zu,%s,library call,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh),
-              scheme.c_str(), call[call.size() / 2], rss_loaded, peak_mb());
+  std::printf("%s,%zu,%s,%d,stages,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh),
+              variant.c_str(), threads, total, rss_loaded, peak);
+  std::printf("%s,%zu,%s,%d,library call,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh),
+              variant.c_str(), threads, call[call.size() / 2], rss_loaded, peak_mb());
   return 0;
 }

@@ -120,6 +120,27 @@ inline void bilateral_weights(const Csr& nb, const std::vector<double>& spatial,
   });
 }
 
+// omega_ij = S_j * W_c * W_s measured on the input normals, in one pass and with one
+// exponential: W_c W_s = exp(-(|c_i - c_j|^2 / 2 sigma_c^2 + |n_i - n_j|^2 / 2 sigma_s^2)).
+inline std::vector<double> input_weights(const Normal_field& field, double sigma_s, double sigma_c,
+                                         const Execution& exec = {})
+{
+  const Csr& nb = field.neighbors;
+  std::vector<double> w(nb.items.size());
+  const double inv_c = 1.0 / (2.0 * sigma_c * sigma_c), inv_s = 1.0 / (2.0 * sigma_s * sigma_s);
+  for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i)
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+      {
+        const Index j = nb.items[k];
+        w[k] = field.areas[j] *
+               exp_nonpositive(-(squared_length(field.centroids[i] - field.centroids[j]) * inv_c +
+                                 squared_length(field.normals[i] - field.normals[j]) * inv_s));
+      }
+  });
+  return w;
+}
+
 // Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j), starting from the
 // input normals with the weights `w` measured on them. With `recompute_weights`, `w` is measured
 // again on the current normals before each later iteration. (A separate streaming pass for the
@@ -158,9 +179,14 @@ inline bool filter_normals_local(const Normal_field& field, double sigma_s, doub
                                  std::vector<Vec3>& out, const Progress& progress,
                                  const Execution& exec = {})
 {
-  const std::vector<double> spatial = spatial_weights(field, sigma_c, exec);
+  // the spatial part is kept only if the range part is to be measured again
+  const std::vector<double> spatial =
+    recompute_weights ? spatial_weights(field, sigma_c, exec) : std::vector<double>();
   std::vector<double> w;
-  bilateral_weights(field.neighbors, spatial, field.normals, sigma_s, w, exec);
+  if(recompute_weights)
+    bilateral_weights(field.neighbors, spatial, field.normals, sigma_s, w, exec);
+  else
+    w = input_weights(field, sigma_s, sigma_c, exec);
   return iterate_local(field, spatial, w, sigma_s, iterations, recompute_weights, out, progress,
                        exec);
 }
@@ -180,7 +206,7 @@ inline Global_weights global_weights(const Normal_field& field, double sigma_s, 
   const Csr& nb = field.neighbors;
   const std::size_t n = nb.rows();
   Global_weights g;
-  bilateral_weights(nb, spatial_weights(field, sigma_c, exec), field.normals, sigma_s, g.W, exec);
+  g.W = input_weights(field, sigma_s, sigma_c, exec);
   g.has_row.assign(n, 0);
   for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
   for(std::size_t i = begin; i < end; ++i)
