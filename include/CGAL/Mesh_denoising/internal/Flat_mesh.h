@@ -129,9 +129,9 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
   Flat_mesh m;
   const std::size_t nv = num_vertices(tm);
   const std::size_t nf = num_faces(tm);
-  m.points.resize(nv);
+  resize_large(m.points, nv);
   m.is_fixed.assign(nv, 0);
-  m.faces.resize(nf);
+  resize_large(m.faces, nf);
 
   for(auto v : vertices(tm))
   {
@@ -177,7 +177,7 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
       ++m.vertex_faces.offsets[v + 1];
   for(std::size_t v = 0; v < nv; ++v)
     m.vertex_faces.offsets[v + 1] += m.vertex_faces.offsets[v];
-  m.vertex_faces.items.resize(3 * nf);
+  resize_large(m.vertex_faces.items, 3 * nf);
   std::vector<Index> fill(m.vertex_faces.offsets.begin(), m.vertex_faces.offsets.end() - 1);
   for(Index f = 0; f < nf; ++f)
     for(Index v : m.faces[f])
@@ -203,7 +203,7 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
 {
   const std::size_t nf = m.number_of_faces();
   Csr n;
-  n.offsets.assign(nf + 1, 0);
+  resize_large(n.offsets, nf + 1, Index(0));
   if(sums)
   {
     sums->centroid_distance.assign(nf, 0.0);
@@ -267,7 +267,7 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   }, 1);
   for(std::size_t i = 0; i < nf; ++i)
     n.offsets[i + 1] += n.offsets[i];
-  n.items.resize(n.offsets[nf]);
+  resize_large(n.items, std::size_t(n.offsets[nf]));
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
     for(std::size_t b = first_piece; b < last_piece; ++b)
     {
@@ -285,10 +285,10 @@ inline void compute_face_normals_and_centroids(const Flat_mesh& m, const std::ve
                                                const Execution& exec = {})
 {
   const std::size_t nf = m.number_of_faces();
-  normals.resize(nf);
-  centroids.resize(nf);
+  resize_large(normals, nf);
+  resize_large(centroids, nf);
   if(areas)
-    areas->resize(nf);
+    resize_large(*areas, nf);
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
   for(std::size_t f = begin; f < end; ++f)
   {

@@ -92,7 +92,8 @@ inline std::vector<double> spatial_weights(const Normal_field& field, double sig
                                            const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
-  std::vector<double> w(nb.items.size());
+  std::vector<double> w;
+  resize_large(w, nb.items.size());
   const double inv = 1.0 / (2.0 * sigma_c * sigma_c);
   for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i)
@@ -111,7 +112,8 @@ inline void bilateral_weights(const Csr& nb, const std::vector<double>& spatial,
                               const std::vector<Vec3>& normals, double sigma_s,
                               std::vector<double>& w, const Execution& exec = {})
 {
-  w.resize(spatial.size());
+  if(w.size() != spatial.size())
+    resize_large(w, spatial.size());
   const double inv = 1.0 / (2.0 * sigma_s * sigma_s);
   for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i)
@@ -126,7 +128,8 @@ inline std::vector<double> input_weights(const Normal_field& field, double sigma
                                          const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
-  std::vector<double> w(nb.items.size());
+  std::vector<double> w;
+  resize_large(w, nb.items.size());
   const double inv_c = 1.0 / (2.0 * sigma_c * sigma_c), inv_s = 1.0 / (2.0 * sigma_s * sigma_s);
   for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i)
@@ -144,7 +147,8 @@ inline std::vector<double> input_weights(const Normal_field& field, double sigma
 // Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j), starting from the
 // input normals with the weights `w` measured on them. With `recompute_weights`, `w` is measured
 // again on the current normals before each later iteration. (A separate streaming pass for the
-// weights measured faster than computing them inside the gather loop.) A face whose weights sum
+// weights measured faster than computing them inside the gather loop, and than evaluating the
+// symmetric range term once per pair, whose scattered writes cost more than the exponentials.) A face whose weights sum
 // to zero keeps its normal. Returns false if cancelled.
 inline bool iterate_local(const Normal_field& field, const std::vector<double>& spatial,
                           std::vector<double>& w, double sigma_s, unsigned iterations,
@@ -152,8 +156,10 @@ inline bool iterate_local(const Normal_field& field, const std::vector<double>& 
                           const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
-  out = field.normals;
-  std::vector<Vec3> next(out.size());
+  resize_large(out, field.normals.size());
+  std::copy(field.normals.begin(), field.normals.end(), out.begin());
+  std::vector<Vec3> next;
+  resize_large(next, out.size());
   for(unsigned it = 0; it < iterations; ++it)
   {
     if(recompute_weights && it > 0)
@@ -400,7 +406,9 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
                             bool prevent_inversions = false, const Execution& exec = {})
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
-  std::vector<Vec3> centroids(nf), step(nv);
+  std::vector<Vec3> centroids, step;
+  resize_large(centroids, nf);
+  resize_large(step, nv);
   for(unsigned it = 0; it < iterations; ++it)
   {
     for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {

@@ -81,7 +81,7 @@ public:
     const std::size_t n = nb.rows();
     // Wt[k], k in row j pointing to i: W_ij, the weight of j in row i (rows are sorted, and the
     // pattern is symmetric)
-    m_Wt.resize(nb.items.size());
+    resize_large(m_Wt, nb.items.size());
     for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
       for(std::size_t j = b; j < e; ++j)
         for(Index k = nb.begin(j); k < nb.end(j); ++k)
@@ -92,7 +92,7 @@ public:
           m_Wt[k] = (at != last && *at == Index(j)) ? W[std::size_t(at - nb.items.begin())] : 0.0;
         }
     });
-    m_diagonal.resize(n);
+    resize_large(m_diagonal, n);
     for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
       for(std::size_t j = b; j < e; ++j)
       {
@@ -106,7 +106,7 @@ public:
         m_diagonal[j] = (1.0 - lambda) * d + lambda * m_A[j];
       }
     });
-    m_t.resize(n);
+    resize_large(m_t, n);
   }
 
   const std::vector<double>& diagonal() const { return m_diagonal; }
@@ -115,7 +115,8 @@ public:
   void apply(const std::vector<Vec3>& x, std::vector<Vec3>& y)
   {
     const std::size_t n = m_nb.rows();
-    y.resize(n);
+    if(y.size() != n)
+      resize_large(y, n);
     for_blocks(m_exec, n, [&](std::size_t b, std::size_t e) { // t = A M x
       for(std::size_t i = b; i < e; ++i)
       {
@@ -178,7 +179,11 @@ inline bool solve_with_cg(Global_operator& P, const std::vector<Vec3>& B, std::v
       for(Vec3& x : X)
         coordinate(x, c) = 0;
   }
-  std::vector<Vec3> r(n), z(n), p(n), q(n);
+  std::vector<Vec3> r, z, p, q;
+  resize_large(r, n);
+  resize_large(z, n);
+  resize_large(p, n);
+  resize_large(q, n);
   P.apply(X, q);
   for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
     for(std::size_t i = b; i < e; ++i)
