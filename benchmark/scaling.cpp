@@ -169,14 +169,7 @@ int main(int argc, char** argv)
                                                    s.lambda, exec);
       });
       stage("solve", [&] {
-        std::vector<MDI::Vec3> B(p.field.normals.size());
-        for(std::size_t i = 0; i < B.size(); ++i)
-          B[i] = (s.lambda * g.A[i]) * p.field.normals[i];
-        normals = p.field.normals;
-        if(!MDI::solve_with_cg(*P, B, normals, MDI::Cg_settings{}, exec))
-          std::fprintf(stderr, "the solve did not converge\n");
-        for(auto& n : normals)
-          MDI::normalize(n);
+        MDI::solve_global_matrix_free(p.field, g, s.lambda, *P, MDI::Cg_settings{}, normals, exec);
       });
     }
     std::vector<MDI::Vec3> x = p.mesh.points;

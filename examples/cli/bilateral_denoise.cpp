@@ -217,9 +217,10 @@ int run(const Options& o)
   const double t_read = seconds_since(t);
   std::cout << "input      " << o.input << ": " << report.points << " vertices, " << report.polygons
             << " faces (" << std::fixed << std::setprecision(3) << t_read << " s)\n";
-  for(const std::string& note : report.notes())
+  const std::vector<std::string> notes = report.notes();
+  for(const std::string& note : notes)
     std::cout << "repaired   " << note << "\n";
-  if(!report.notes().empty())
+  if(!notes.empty())
     std::cout << "mesh       " << num_vertices(mesh) << " vertices, " << num_faces(mesh)
               << " triangles\n";
 

@@ -88,6 +88,18 @@ struct Read_report
 
 namespace internal {
 
+// The first word of an OFF file: OFF, with up to three letters before it (COFF, NOFF, STOFF, ...).
+inline bool is_off_keyword(const std::string& word)
+{
+  return word.size() >= 3 && word.size() <= 6 && word.compare(word.size() - 3, 3, "OFF") == 0;
+}
+
+// A binary STL file is 84 bytes of header and triangle count, then 50 bytes per triangle.
+inline bool is_binary_stl_size(std::uint32_t count, std::streamoff size)
+{
+  return size == 84 + 50 * std::streamoff(count);
+}
+
 // Reads an ASCII OFF file (OFF, COFF, NOFF, ... : extra values on a line, such as colours, are
 // skipped). Returns false for a binary OFF file, left to CGAL's reader; throws on anything else
 // that is not a valid OFF file. CGAL's scanner is not used for text: it converts out-of-range
@@ -137,7 +149,7 @@ bool read_ascii_off(std::istream& is, std::streamoff size, const std::string& na
   if(!next_line())
     fail("no header");
   const std::string magic = words[0];
-  if(magic.size() < 3 || magic.size() > 6 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
+  if(!is_off_keyword(magic))
     fail("it does not start with OFF");
   std::size_t first = 1;
   if(words.size() > 1 && words[1] == "BINARY")
@@ -268,8 +280,7 @@ inline void check_ply_header(std::istream& is, std::streamoff size, const std::s
   is.seekg(start);
 }
 
-// A binary STL file is 84 bytes of header and count, then 50 bytes per triangle. Its coordinates
-// are checked here, before the reader, which merges a NaN vertex into whatever point it happens to
+// The coordinates of a binary STL file are checked here, before the reader, which merges a NaN vertex into whatever point it happens to
 // compare equal to.
 inline void check_binary_stl(std::istream& is, std::streamoff size, const std::string& name)
 {
@@ -280,7 +291,7 @@ inline void check_binary_stl(std::istream& is, std::streamoff size, const std::s
   is.read(header, 84);
   std::uint32_t count = 0;
   std::memcpy(&count, header + 80, 4);
-  if(is && size == 84 + 50 * std::streamoff(count))
+  if(is && is_binary_stl_size(count, size))
   {
     char triangle[50];
     for(std::uint32_t t = 0; t < count && is.read(triangle, 50); ++t)

@@ -30,7 +30,7 @@ cli::Format guess_format(const std::string& s)
   std::istringstream in(s);
   std::string first;
   in >> first;
-  if(first.size() >= 3 && first.size() <= 6 && first.compare(first.size() - 3, 3, "OFF") == 0)
+  if(cli::internal::is_off_keyword(first))
     return cli::Format::off;
   if(first == "solid")
     return cli::Format::stl;
@@ -38,7 +38,7 @@ cli::Format guess_format(const std::string& s)
   {
     std::uint32_t count = 0;
     std::memcpy(&count, s.data() + 80, 4);
-    if(s.size() == 84 + 50 * std::size_t(count))
+    if(cli::internal::is_binary_stl_size(count, std::streamoff(s.size())))
       return cli::Format::stl;
   }
   return cli::Format::obj;

@@ -56,7 +56,7 @@ inline bool normalize(Vec3& v)
   return true;
 }
 
-// e^x for x <= 0, to about 1e-15 relative (0 below -708), without a library call: the filters
+// e^x for x <= 0, to about 4e-14 relative (0 below -708), without a library call: the filters
 // evaluate one per neighbour and iteration. x = (64 m + j) ln2/64 + r with |r| <= ln2/128, so
 // e^x = 2^m 2^(j/64) e^r: the exponent bits, a table of 2^(j/64), and a degree-4 Taylor
 // polynomial of e^r. The constants are written out: CGAL compiles with -frounding-math, under

@@ -286,6 +286,17 @@ void assemble_global_matrix(const Csr& nb, const Global_weights& g, double lambd
   }
 }
 
+// Normalises each solved normal; one that cannot be normalised keeps the input normal.
+inline void normalize_or_keep_input(const std::vector<Vec3>& input, std::vector<Vec3>& out,
+                                    const Execution& exec = {})
+{
+  for_blocks(exec, out.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      if(!normalize(out[i]) || !std::isfinite(out[i].x + out[i].y + out[i].z))
+        out[i] = input[i];
+  });
+}
+
 // Solves P N = lambda A N0 for the three coordinates, starting from N0, and normalises the rows
 // (a row that cannot be normalised keeps the input normal). Throws std::runtime_error if the
 // solver fails. `P` must outlive the solves, as `factor()` may keep a pointer to it.
@@ -318,9 +329,26 @@ void solve_global(const Normal_field& field, const Global_weights& g, double lam
       (c == 0 ? out[i].x : (c == 1 ? out[i].y : out[i].z)) = v;
     }
   }
-  for(std::size_t i = 0; i < n; ++i)
-    if(!normalize(out[i]) || !std::isfinite(out[i].x + out[i].y + out[i].z))
-      out[i] = field.normals[i];
+  normalize_or_keep_input(field.normals, out);
+}
+
+// solve_global's work for the default solver: P N = lambda A N0 by matrix-free conjugate
+// gradient from N0, then the rows normalised. Throws std::runtime_error if it does not converge.
+inline void solve_global_matrix_free(const Normal_field& field, const Global_weights& g,
+                                     double lambda, Global_operator& P,
+                                     const Cg_settings& settings, std::vector<Vec3>& out,
+                                     const Execution& exec = {})
+{
+  const std::size_t n = field.normals.size();
+  std::vector<Vec3> B(n);
+  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      B[i] = (lambda * g.A[i]) * field.normals[i];
+  });
+  out = field.normals; // the warm start
+  if(!solve_with_cg(P, B, out, settings, exec))
+    throw std::runtime_error("Mesh_denoising: the sparse solver failed on the global system");
+  normalize_or_keep_input(field.normals, out, exec);
 }
 
 // Scheme II, Eq. 7-10: solve [(1 - lambda) M^T A M + lambda A] N = lambda A N0, then normalise.
@@ -337,21 +365,9 @@ void filter_normals_global(const Normal_field& field, double sigma_s, double sig
   const Global_weights g = global_weights(field, sigma_s, sigma_c, exec);
   if constexpr(Has_matrix_free_global_solve<Solver>::value)
   {
-    const std::size_t n = field.normals.size();
     Global_operator P(field.neighbors, g.W, g.has_row, g.A, lambda, exec);
-    std::vector<Vec3> B(n);
-    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
-      for(std::size_t i = b; i < e; ++i)
-        B[i] = (lambda * g.A[i]) * field.normals[i];
-    });
-    out = field.normals; // the warm start
-    if(!solve_with_cg(P, B, out, Has_matrix_free_global_solve<Solver>::settings(solver), exec))
-      throw std::runtime_error("Mesh_denoising: the sparse solver failed on the global system");
-    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
-      for(std::size_t i = b; i < e; ++i)
-        if(!normalize(out[i]) || !std::isfinite(out[i].x + out[i].y + out[i].z))
-          out[i] = field.normals[i];
-    });
+    solve_global_matrix_free(field, g, lambda, P,
+                             Has_matrix_free_global_solve<Solver>::settings(solver), out, exec);
   }
   else
   {
