@@ -143,19 +143,13 @@ int main(int argc, char** argv)
     stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, np, true, exec); });
     if(scheme == "local")
     {
-      std::vector<double> spatial, w;
+      std::vector<MDI::Local_weight> w;
       stage("weights", [&] {
-        if(s.recompute_weights)
-        {
-          spatial = MDI::spatial_weights(p.field, p.sigma_c, exec);
-          MDI::bilateral_weights(p.field.neighbors, spatial, p.field.normals, p.sigma_s, w, exec);
-        }
-        else
-          w = MDI::input_weights(p.field, p.sigma_s, p.sigma_c, exec);
+        w = MDI::local_weights(p.field, p.sigma_s, p.sigma_c, s.recompute_weights, exec);
       });
       stage("normal filtering", [&] {
-        MDI::iterate_local(p.field, spatial, w, p.sigma_s, s.normal_iterations,
-                           s.recompute_weights, normals, MDI::Progress{}, exec);
+        MDI::iterate_local(p.field, w, p.sigma_s, s.normal_iterations, s.recompute_weights,
+                           normals, MDI::Progress{}, exec);
       });
     }
     else

@@ -590,22 +590,65 @@ TEST_CASE(metrics_on_hand_computed_cases)
   return 0;
 }
 
-// The filters' exponential against std::exp over its whole domain.
+// The filters' exponential against std::exp over its whole domain, and through the padded pieces
+// of for_rows_with_exponentials: each value depends on its exponent only.
 TEST_CASE(exponential_is_accurate)
 {
-  double worst = 0;
-  for(int i = 0; i <= 200000; ++i)
+  std::vector<float> e(200004);
+  std::vector<double> x(e.size());
+  for(std::size_t i = 0; i < e.size(); ++i)
   {
-    const double x = -708.0 * double(i) / 200000.0 - 1e-3 * std::sin(double(i));
-    const double x0 = std::min(0.0, x);
-    const double exact = std::exp(x0);
-    worst = std::max(worst, std::abs(MD::internal::exp_nonpositive(x0) - exact) / exact);
+    x[i] = std::min(0.0, -90.0 * double(i) / 200000.0 - 1e-3 * std::sin(double(i)));
+    e[i] = float(x[i]);
   }
-  std::cout << "largest relative error " << worst << std::endl;
-  CHECK(worst < 1e-12);
-  CHECK(MD::internal::exp_nonpositive(0.0) == 1.0);
-  CHECK(MD::internal::exp_nonpositive(-800.0) == 0.0);
-  CHECK(MD::internal::exp_nonpositive(-std::numeric_limits<double>::infinity()) == 0.0);
+  MD::internal::exp_nonpositive_in_place(e.data(), e.size());
+  double worst = 0;
+  bool zero_below = true;
+  for(std::size_t i = 0; i < e.size(); ++i)
+  {
+    if(float(x[i]) < -87.0f)
+    {
+      zero_below = zero_below && e[i] == 0.0f;
+      continue;
+    }
+    const double exact = std::exp(x[i]);
+    // single precision: the polynomial, and x rounded to a float
+    worst = std::max(worst, std::abs(double(e[i]) - exact) / (exact * (3e-7 + 6e-8 * -x[i])));
+  }
+  std::cout << "largest error, in units of (3e-7 + 6e-8 |x|) e^x: " << worst << std::endl;
+  CHECK(worst <= 1.0);
+  CHECK(zero_below);
+  float special[4] = {0.0f, -1e30f, -std::numeric_limits<float>::infinity(), -87.0f};
+  MD::internal::exp_nonpositive_in_place(special, 4);
+  CHECK(special[0] == 1.0f);
+  CHECK(special[1] == 0.0f);
+  CHECK(special[2] == 0.0f);
+  CHECK(special[3] > 0.0f && std::isfinite(special[3]));
+
+  // pieces of rows: rows of 1 to 700 items, the exponent of item k being -k / 100
+  MD::internal::Csr nb;
+  for(MD::internal::Index r = 1; r <= 700; r += 37)
+  {
+    for(MD::internal::Index k = 0; k < r; ++k)
+      nb.items.push_back(k);
+    nb.offsets.push_back(MD::internal::Index(nb.items.size()));
+  }
+  std::vector<float> buffer;
+  bool same = true;
+  std::size_t rows_seen = 0;
+  MD::internal::for_rows_with_exponentials(
+    nb, 0, nb.rows(), buffer, [](std::size_t, MD::internal::Index j) { return -double(j) / 100.0; },
+    [&](std::size_t i, const float* ei) {
+      ++rows_seen;
+      for(MD::internal::Index k = nb.begin(i); k < nb.end(i); ++k)
+      {
+        float one = float(-double(nb.items[k]) / 100.0), pad[4] = {one, 0, 0, 0};
+        MD::internal::exp_nonpositive_in_place(pad, 4);
+        same = same && ei[k - nb.begin(i)] == pad[0];
+      }
+    });
+  CHECK(rows_seen == nb.rows());
+  CHECK(same);
   return 0;
 }
 

@@ -27,7 +27,8 @@ namespace internal {
 
 using Index = std::uint32_t;
 
-// 1/3 as a literal (see exp_nonpositive on -frounding-math)
+// 1/3 as a literal: CGAL compiles with -frounding-math, under which a quotient of constants is
+// computed at run time
 constexpr double one_third = 0.33333333333333331;
 
 struct Vec3
@@ -56,45 +57,47 @@ inline bool normalize(Vec3& v)
   return true;
 }
 
-// e^x for x <= 0, to about 4e-14 relative (0 below -708), without a library call: the filters
-// evaluate one per neighbour and iteration. x = (64 m + j) ln2/64 + r with |r| <= ln2/128, so
-// e^x = 2^m 2^(j/64) e^r: the exponent bits, a table of 2^(j/64), and a degree-4 Taylor
-// polynomial of e^r. The constants are written out: CGAL compiles with -frounding-math, under
-// which a quotient of constants would be computed at run time.
-inline double exp_nonpositive(double x)
+// e^x for x <= 0, lane by lane, in single precision: 0 below -87, else within 3e-7 relative
+// plus |x| 6e-8 from rounding x to a float (so within 1.3e-6 where e^x > 1e-7). The weights
+// need no more, and this form vectorises: x = k ln2 + r with |r| <= ln2/2, k read off the
+// mantissa of x/ln2 + 1.5 2^23 (round to nearest), e^x = 2^k p(r) with p the degree-6 Taylor
+// polynomial in Estrin's form. F is float or a vector of floats, U the matching unsigned ints.
+template <typename F, typename U>
+inline F exp_nonpositive_lanes(F x)
 {
-  static constexpr double two_to_j_64[64] = {
-    1.0, 1.0108892860517005, 1.0218971486541166, 1.0330248790212284,
-    1.0442737824274138, 1.0556451783605572, 1.0671404006768237, 1.0787607977571199,
-    1.0905077326652577, 1.102382583307841, 1.1143867425958924, 1.1265216186082418,
-    1.1387886347566916, 1.1511892299529827, 1.1637248587775775, 1.1763969916502812,
-    1.189207115002721, 1.202156731452703, 1.215247359980469, 1.22848053610687,
-    1.241857812073484, 1.255380757024691, 1.2690509571917332, 1.2828700160787783,
-    1.2968395546510096, 1.3109612115247644, 1.3252366431597413, 1.339667524053303,
-    1.3542555469368927, 1.3690024229745905, 1.383909881963832, 1.3989796725383112,
-    1.4142135623730951, 1.42961333839197, 1.4451808069770467, 1.460917794180647,
-    1.4768261459394993, 1.4929077282912648, 1.5091644275934228, 1.5255981507445384,
-    1.5422108254079407, 1.559004400237837, 1.5759808451078865, 1.593142151342267,
-    1.6104903319492543, 1.6280274218573478, 1.645755478153965, 1.6636765803267364,
-    1.681792830507429, 1.7001063537185235, 1.718619298122478, 1.7373338352737062,
-    1.7562521603732995, 1.7753764925265212, 1.7947090750031072, 1.8142521755003989,
-    1.8340080864093424, 1.8539791250833855, 1.8741676341103, 1.8945759815869656,
-    1.9152065613971474, 1.9360617934922943, 1.9571441241754002, 1.978456026387951,
-  };
-  if(!(x > -708.0))
-    return 0.0;
-  const long long k = static_cast<long long>(x * 92.33248261689366 - 0.5); // round(x 64 / ln2)
-  const double kd = static_cast<double>(k);
-  // ln2/64 in two parts; the first has trailing zero bits, so k times it is exact
-  const double r = (x - kd * 0.010830424260348082) - kd * 4.3590106387089914e-10;
-  const long long j = k & 63;
-  const long long m = (k - j) / 64;
-  const double p =
-    1.0 + r * (1.0 + r * (0.5 + r * (1.6666666666666666e-01 + r * 4.1666666666666664e-02)));
-  const std::uint64_t bits = static_cast<std::uint64_t>(m + 1023) << 52;
-  double scale;
+  const F t = x * 1.44269504f + 12582912.0f;
+  const F k = t - 12582912.0f;
+  const F r = (x - k * 0.693359375f) - k * -2.12194440e-4f; // ln2 in two parts
+  const F r2 = r * r;
+  const F p = (1.0f + r) + r2 * ((0.5f + r * 0.166666672f) +
+                                 r2 * ((0.0416666679f + r * 0.00833333377f) + r2 * 0.00138888892f));
+  U bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  bits = (bits + 127u) << 23; // the low bits of t hold k; this is 2^k
+  F scale;
   std::memcpy(&scale, &bits, sizeof scale);
-  return scale * (two_to_j_64[j] * p);
+  const F zero{};
+  return x < -87.0f ? zero : scale * p;
+}
+
+// e[i] <- e^e[i] for i < n, n a multiple of 4, with exp_nonpositive_lanes (4 lanes at a time
+// where the compiler has vector extensions; the same operations one by one elsewhere).
+inline void exp_nonpositive_in_place(float* e, std::size_t n)
+{
+#if defined(__GNUC__)
+  typedef float Float4 __attribute__((vector_size(16)));
+  typedef std::uint32_t Uint4 __attribute__((vector_size(16)));
+  for(std::size_t i = 0; i < n; i += 4)
+  {
+    Float4 v;
+    std::memcpy(&v, e + i, sizeof v);
+    v = exp_nonpositive_lanes<Float4, Uint4>(v);
+    std::memcpy(e + i, &v, sizeof v);
+  }
+#else
+  for(std::size_t i = 0; i < n; ++i)
+    e[i] = exp_nonpositive_lanes<float, std::uint32_t>(e[i]);
+#endif
 }
 
 // Compressed sparse rows: the items of row r are items[offsets[r] .. offsets[r+1]).
@@ -107,6 +110,35 @@ struct Csr
   Index begin(std::size_t r) const { return offsets[r]; }
   Index end(std::size_t r) const { return offsets[r + 1]; }
 };
+
+// For the rows [begin, end) of `nb`, in pieces of about 512 items: exponent(i, j) gives the
+// exponent (<= 0) for item j of row i, then row(i, e) receives, for each row, e[k - nb.begin(i)]
+// = e^exponent for its items k. The exponentials go through exp_nonpositive_in_place a piece at a
+// time, so that they vectorise; each value depends on its exponent only, not on the pieces.
+template <typename Exponent, typename Row>
+void for_rows_with_exponentials(const Csr& nb, std::size_t begin, std::size_t end,
+                                std::vector<float>& buffer, Exponent&& exponent, Row&& row)
+{
+  constexpr Index piece = 512;
+  for(std::size_t r0 = begin; r0 < end;)
+  {
+    const Index k0 = nb.begin(r0);
+    std::size_t r1 = r0 + 1;
+    while(r1 < end && nb.end(r1) - k0 <= piece)
+      ++r1;
+    const std::size_t count = nb.end(r1 - 1) - k0, padded = (count + 3) & ~std::size_t(3);
+    if(buffer.size() < padded)
+      buffer.resize(padded);
+    for(std::size_t i = r0; i < r1; ++i)
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+        buffer[k - k0] = static_cast<float>(exponent(i, nb.items[k]));
+    std::fill(buffer.begin() + count, buffer.begin() + padded, 0.0f);
+    exp_nonpositive_in_place(buffer.data(), padded);
+    for(std::size_t i = r0; i < r1; ++i)
+      row(i, buffer.data() + (nb.begin(i) - k0));
+    r0 = r1;
+  }
+}
 
 // A triangle mesh as flat arrays, indexed like the source mesh's vertex and face index maps.
 struct Flat_mesh
@@ -210,22 +242,39 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
     sums->normal_difference.assign(nf, 0.0);
     sums->count.assign(nf, 0);
   }
-  // Calls emit(j, shares_an_edge) for each neighbour j of face i, in increasing order.
-  auto for_each_neighbor = [&](Index i, std::vector<Index>& ring, auto&& emit) {
-    ring.clear();
-    for(Index v : m.faces[i])
-      for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
-        if(m.vertex_faces.items[k] != i)
-          ring.push_back(m.vertex_faces.items[k]);
-    std::sort(ring.begin(), ring.end());
-    // a face sharing an edge with f_i appears twice in `ring` (once per shared vertex)
-    for(std::size_t a = 0; a < ring.size();)
+  // Calls emit(j, shares_an_edge) for each neighbour j of face i, in increasing order: a merge
+  // of the three sorted vertex -> faces rows of f_i, in which a face sharing an edge with f_i
+  // appears twice (once per shared vertex) and f_i itself three times.
+  auto for_each_neighbor = [&](Index i, auto&& emit) {
+    const Index* at[3];
+    const Index* stop[3];
+    for(int c = 0; c < 3; ++c)
     {
-      std::size_t b = a;
-      while(b < ring.size() && ring[b] == ring[a])
-        ++b;
-      emit(ring[a], b - a >= 2);
-      a = b;
+      const Index v = m.faces[i][c];
+      at[c] = m.vertex_faces.items.data() + m.vertex_faces.begin(v);
+      stop[c] = m.vertex_faces.items.data() + m.vertex_faces.end(v);
+    }
+    for(;;)
+    {
+      bool any = false;
+      Index j = 0;
+      for(int c = 0; c < 3; ++c)
+        if(at[c] != stop[c] && (!any || *at[c] < j))
+        {
+          j = *at[c];
+          any = true;
+        }
+      if(!any)
+        return;
+      int copies = 0;
+      for(int c = 0; c < 3; ++c)
+        while(at[c] != stop[c] && *at[c] == j)
+        {
+          ++at[c];
+          ++copies;
+        }
+      if(j != i)
+        emit(j, copies >= 2);
     }
   };
   // One pass over fixed pieces of the faces, each into its own buffer, then the buffers are
@@ -234,7 +283,6 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   const std::size_t pieces = (nf + piece - 1) / piece;
   std::vector<std::vector<Index>> buffers(pieces);
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
-    std::vector<Index> ring;
     for(std::size_t b = first_piece; b < last_piece; ++b)
     {
       std::vector<Index>& items = buffers[b];
@@ -245,7 +293,7 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
         const std::size_t before = items.size();
         double distance = 0, difference = 0;
         Index edge_count = 0;
-        for_each_neighbor(Index(i), ring, [&](Index j, bool edge) {
+        for_each_neighbor(Index(i), [&](Index j, bool edge) {
           if(vertex_neighborhood || edge)
             items.push_back(j);
           if(sums && edge)

@@ -87,72 +87,70 @@ inline double automatic_sigma_s(const Edge_adjacent_statistics& e)
   return std::min(0.6, std::max(0.2, 0.8 * e.mean_normal_difference + 0.1));
 }
 
+// The local scheme keeps its weights in single precision, as precise as the exponentials they come
+// from, so that an iteration streams fewer bytes.
+using Local_weight = float;
+
 // The parts of omega_ij that do not change with the normals: S_j * W_c (Eq. 3 and 5).
-inline std::vector<double> spatial_weights(const Normal_field& field, double sigma_c,
-                                           const Execution& exec = {})
+inline std::vector<Local_weight> spatial_weights(const Normal_field& field, double sigma_c,
+                                                 const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
-  std::vector<double> w;
+  std::vector<Local_weight> w;
   resize_large(w, nb.items.size());
   const double inv = 1.0 / (2.0 * sigma_c * sigma_c);
   for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end; ++i)
-      for(Index k = nb.begin(i); k < nb.end(i); ++k)
-      {
-        const Index j = nb.items[k];
-        w[k] = field.areas[j] *
-               exp_nonpositive(-squared_length(field.centroids[i] - field.centroids[j]) * inv);
-      }
+    std::vector<float> e;
+    for_rows_with_exponentials(
+      nb, begin, end, e,
+      [&](std::size_t i, Index j) {
+        return -squared_length(field.centroids[i] - field.centroids[j]) * inv;
+      },
+      [&](std::size_t i, const float* ei) {
+        for(Index k = nb.begin(i); k < nb.end(i); ++k)
+          w[k] = Local_weight(field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
+      });
   });
   return w;
 }
 
-// omega_ij = S_j * W_c * W_s, with the range term W_s of Eq. 4 measured on `normals`.
-inline void bilateral_weights(const Csr& nb, const std::vector<double>& spatial,
-                              const std::vector<Vec3>& normals, double sigma_s,
-                              std::vector<double>& w, const Execution& exec = {})
-{
-  if(w.size() != spatial.size())
-    resize_large(w, spatial.size());
-  const double inv = 1.0 / (2.0 * sigma_s * sigma_s);
-  for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end; ++i)
-      for(Index k = nb.begin(i); k < nb.end(i); ++k)
-        w[k] = spatial[k] * exp_nonpositive(-squared_length(normals[i] - normals[nb.items[k]]) * inv);
-  });
-}
-
-// omega_ij = S_j * W_c * W_s measured on the input normals, in one pass and with one
-// exponential: W_c W_s = exp(-(|c_i - c_j|^2 / 2 sigma_c^2 + |n_i - n_j|^2 / 2 sigma_s^2)).
-inline std::vector<double> input_weights(const Normal_field& field, double sigma_s, double sigma_c,
-                                         const Execution& exec = {})
+// omega_ij = S_j * W_c * W_s measured on the input normals, with one exponential:
+// W_c W_s = exp(-(|c_i - c_j|^2 / 2 sigma_c^2 + |n_i - n_j|^2 / 2 sigma_s^2)); T is the precision
+// they are kept in.
+template <typename T>
+std::vector<T> input_weights(const Normal_field& field, double sigma_s, double sigma_c,
+                             const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
-  std::vector<double> w;
+  std::vector<T> w;
   resize_large(w, nb.items.size());
   const double inv_c = 1.0 / (2.0 * sigma_c * sigma_c), inv_s = 1.0 / (2.0 * sigma_s * sigma_s);
   for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end; ++i)
-      for(Index k = nb.begin(i); k < nb.end(i); ++k)
-      {
-        const Index j = nb.items[k];
-        w[k] = field.areas[j] *
-               exp_nonpositive(-(squared_length(field.centroids[i] - field.centroids[j]) * inv_c +
-                                 squared_length(field.normals[i] - field.normals[j]) * inv_s));
-      }
+    std::vector<float> e;
+    for_rows_with_exponentials(
+      nb, begin, end, e,
+      [&](std::size_t i, Index j) {
+        return -(squared_length(field.centroids[i] - field.centroids[j]) * inv_c +
+                 squared_length(field.normals[i] - field.normals[j]) * inv_s);
+      },
+      [&](std::size_t i, const float* ei) {
+        for(Index k = nb.begin(i); k < nb.end(i); ++k)
+          w[k] = T(field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
+      });
   });
   return w;
 }
 
-// Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j), starting from the
-// input normals with the weights `w` measured on them. With `recompute_weights`, `w` is measured
-// again on the current normals before each later iteration. (A separate streaming pass for the
-// weights measured faster than computing them inside the gather loop, and than evaluating the
-// symmetric range term once per pair, whose scattered writes cost more than the exponentials.) A face whose weights sum
-// to zero keeps its normal. Returns false if cancelled.
-inline bool iterate_local(const Normal_field& field, const std::vector<double>& spatial,
-                          std::vector<double>& w, double sigma_s, unsigned iterations,
-                          bool recompute_weights, std::vector<Vec3>& out, const Progress& progress,
+// Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j) from the input normals.
+// With fixed weights, `w` holds omega measured on the input normals (input_weights). With
+// `recompute_weights`, `w` holds the spatial parts S_j W_c (spatial_weights) and the range term is
+// measured on the current normals inside each iteration, a piece of rows at a time, so that the
+// weights are never stored (this measured faster than a separate pass over all the weights, and
+// than evaluating the symmetric range term once per pair). A face whose weights sum to zero keeps
+// its normal. Returns false if cancelled.
+inline bool iterate_local(const Normal_field& field, const std::vector<Local_weight>& w,
+                          double sigma_s, unsigned iterations, bool recompute_weights,
+                          std::vector<Vec3>& out, const Progress& progress,
                           const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
@@ -160,16 +158,29 @@ inline bool iterate_local(const Normal_field& field, const std::vector<double>& 
   std::copy(field.normals.begin(), field.normals.end(), out.begin());
   std::vector<Vec3> next;
   resize_large(next, out.size());
+  const double inv = 1.0 / (2.0 * sigma_s * sigma_s);
   for(unsigned it = 0; it < iterations; ++it)
   {
-    if(recompute_weights && it > 0)
-      bilateral_weights(nb, spatial, out, sigma_s, w, exec);
     for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
+      if(recompute_weights)
+      {
+        std::vector<float> e;
+        for_rows_with_exponentials(
+          nb, begin, end, e,
+          [&](std::size_t i, Index j) { return -squared_length(out[i] - out[j]) * inv; },
+          [&](std::size_t i, const float* ei) {
+            Vec3 sum;
+            for(Index k = nb.begin(i); k < nb.end(i); ++k)
+              sum += double(w[k] * ei[k - nb.begin(i)]) * out[nb.items[k]];
+            next[i] = normalize(sum) ? sum : out[i];
+          });
+        return;
+      }
       for(std::size_t i = begin; i < end; ++i)
       {
         Vec3 sum;
         for(Index k = nb.begin(i); k < nb.end(i); ++k)
-          sum += w[k] * out[nb.items[k]];
+          sum += double(w[k]) * out[nb.items[k]];
         next[i] = normalize(sum) ? sum : out[i];
       }
     });
@@ -180,21 +191,23 @@ inline bool iterate_local(const Normal_field& field, const std::vector<double>& 
   return true;
 }
 
+// The weights iterate_local starts from: the spatial parts if the range part is to be measured
+// again in each iteration, the whole weights measured on the input normals if not.
+inline std::vector<Local_weight> local_weights(const Normal_field& field, double sigma_s,
+                                               double sigma_c, bool recompute_weights,
+                                               const Execution& exec = {})
+{
+  return recompute_weights ? spatial_weights(field, sigma_c, exec)
+                           : input_weights<Local_weight>(field, sigma_s, sigma_c, exec);
+}
+
 inline bool filter_normals_local(const Normal_field& field, double sigma_s, double sigma_c,
                                  unsigned iterations, bool recompute_weights,
                                  std::vector<Vec3>& out, const Progress& progress,
                                  const Execution& exec = {})
 {
-  // the spatial part is kept only if the range part is to be measured again
-  const std::vector<double> spatial =
-    recompute_weights ? spatial_weights(field, sigma_c, exec) : std::vector<double>();
-  std::vector<double> w;
-  if(recompute_weights)
-    bilateral_weights(field.neighbors, spatial, field.normals, sigma_s, w, exec);
-  else
-    w = input_weights(field, sigma_s, sigma_c, exec);
-  return iterate_local(field, spatial, w, sigma_s, iterations, recompute_weights, out, progress,
-                       exec);
+  return iterate_local(field, local_weights(field, sigma_s, sigma_c, recompute_weights, exec),
+                       sigma_s, iterations, recompute_weights, out, progress, exec);
 }
 
 // The weights of Scheme II: W, the bilateral weights row-normalised (a row without weight gets
@@ -212,7 +225,7 @@ inline Global_weights global_weights(const Normal_field& field, double sigma_s, 
   const Csr& nb = field.neighbors;
   const std::size_t n = nb.rows();
   Global_weights g;
-  g.W = input_weights(field, sigma_s, sigma_c, exec);
+  g.W = input_weights<double>(field, sigma_s, sigma_c, exec);
   g.has_row.assign(n, 0);
   for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
   for(std::size_t i = begin; i < end; ++i)
