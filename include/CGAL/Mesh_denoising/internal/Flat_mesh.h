@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -245,37 +246,47 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   // Calls emit(j, shares_an_edge) for each neighbour j of face i, in increasing order: a merge
   // of the three sorted vertex -> faces rows of f_i, in which a face sharing an edge with f_i
   // appears twice (once per shared vertex) and f_i itself three times.
-  auto for_each_neighbor = [&](Index i, auto&& emit) {
-    const Index* at[3];
-    const Index* stop[3];
+  // (The rows are copied behind one another, each closed by a mark above every face index, so
+  // that the merge runs without tests for the ends of the rows.)
+  constexpr Index end_mark = std::numeric_limits<Index>::max();
+  auto for_each_neighbor = [&](Index i, std::vector<Index>& rows, auto&& emit) {
+    rows.clear();
+    std::size_t start[3];
     for(int c = 0; c < 3; ++c)
     {
       const Index v = m.faces[i][c];
-      at[c] = m.vertex_faces.items.data() + m.vertex_faces.begin(v);
-      stop[c] = m.vertex_faces.items.data() + m.vertex_faces.end(v);
+      start[c] = rows.size();
+      rows.insert(rows.end(), m.vertex_faces.items.begin() + m.vertex_faces.begin(v),
+                  m.vertex_faces.items.begin() + m.vertex_faces.end(v));
+      rows.push_back(end_mark);
     }
+    const Index* a = rows.data() + start[0];
+    const Index* b = rows.data() + start[1];
+    const Index* c = rows.data() + start[2];
+    Index last = end_mark;
+    int copies = 0;
     for(;;)
     {
-      bool any = false;
-      Index j = 0;
-      for(int c = 0; c < 3; ++c)
-        if(at[c] != stop[c] && (!any || *at[c] < j))
-        {
-          j = *at[c];
-          any = true;
-        }
-      if(!any)
-        return;
-      int copies = 0;
-      for(int c = 0; c < 3; ++c)
-        while(at[c] != stop[c] && *at[c] == j)
-        {
-          ++at[c];
-          ++copies;
-        }
-      if(j != i)
-        emit(j, copies >= 2);
+      const Index j = std::min(std::min(*a, *b), *c);
+      if(j == end_mark)
+        break;
+      const bool in_a = *a == j, in_b = *b == j, in_c = *c == j;
+      a += in_a;
+      b += in_b;
+      c += in_c;
+      const int n = int(in_a) + int(in_b) + int(in_c);
+      if(j == last) // a face listed twice in one row (a degenerate face with a repeated vertex)
+        copies += n;
+      else
+      {
+        if(last != end_mark && last != i)
+          emit(last, copies >= 2);
+        last = j;
+        copies = n;
+      }
     }
+    if(last != end_mark && last != i)
+      emit(last, copies >= 2);
   };
   // One pass over fixed pieces of the faces, each into its own buffer, then the buffers are
   // concatenated: the same arrays whatever the number of threads.
@@ -283,6 +294,7 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   const std::size_t pieces = (nf + piece - 1) / piece;
   std::vector<std::vector<Index>> buffers(pieces);
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    std::vector<Index> rows;
     for(std::size_t b = first_piece; b < last_piece; ++b)
     {
       std::vector<Index>& items = buffers[b];
@@ -293,7 +305,7 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
         const std::size_t before = items.size();
         double distance = 0, difference = 0;
         Index edge_count = 0;
-        for_each_neighbor(Index(i), [&](Index j, bool edge) {
+        for_each_neighbor(Index(i), rows, [&](Index j, bool edge) {
           if(vertex_neighborhood || edge)
             items.push_back(j);
           if(sums && edge)
