@@ -236,8 +236,10 @@ inline Global_weights global_weights(const Normal_field& field, double sigma_s, 
     if(s > 0)
     {
       g.has_row[i] = 1;
+      // rounded to floats, which the matrix-free operator keeps (global_cg.h), so that every
+      // solver sees the same coefficients
       for(Index k = nb.begin(i); k < nb.end(i); ++k)
-        g.W[k] /= s;
+        g.W[k] = double(float(g.W[k] / s));
     }
   }
   });

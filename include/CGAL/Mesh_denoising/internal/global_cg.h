@@ -32,43 +32,49 @@ struct Has_matrix_free_global_solve : std::false_type
 {
 };
 
-// Sums f(i) over [0, n) for the three coordinates, by fixed pieces added in order: the same bits
-// whatever the number of threads.
+// Runs body(begin, end) over fixed pieces of [0, n), in parallel, and adds up the sums it returns
+// (a std::array of doubles), piece after piece: the same bits whatever the number of threads.
+template <typename Body>
+auto sum_over_pieces(const Execution& exec, std::size_t n, const Body& body)
+{
+  using Sums = decltype(body(std::size_t(0), std::size_t(0)));
+  constexpr std::size_t piece = 4096;
+  const std::size_t pieces = (n + piece - 1) / piece;
+  std::vector<Sums> partial(pieces, Sums{});
+  for_blocks(exec, pieces, [&](std::size_t b0, std::size_t b1) {
+    for(std::size_t b = b0; b < b1; ++b)
+      partial[b] = body(b * piece, std::min(n, (b + 1) * piece));
+  }, 1);
+  Sums total{};
+  for(const Sums& s : partial)
+    for(std::size_t c = 0; c < total.size(); ++c)
+      total[c] += s[c];
+  return total;
+}
+
+// Sums f(i) over [0, n) for the three coordinates, deterministically (see sum_over_pieces).
 template <typename F>
 std::array<double, 3> deterministic_sum(const Execution& exec, std::size_t n, const F& f)
 {
-  constexpr std::size_t piece = 4096;
-  const std::size_t pieces = (n + piece - 1) / piece;
-  std::vector<std::array<double, 3>> partial(pieces, {0.0, 0.0, 0.0});
-  for_blocks(exec, pieces, [&](std::size_t b0, std::size_t b1) {
-    for(std::size_t b = b0; b < b1; ++b)
+  return sum_over_pieces(exec, n, [&](std::size_t begin, std::size_t end) {
+    std::array<double, 3> s{0.0, 0.0, 0.0};
+    for(std::size_t i = begin; i < end; ++i)
     {
-      std::array<double, 3> s{0.0, 0.0, 0.0};
-      const std::size_t end = std::min(n, (b + 1) * piece);
-      for(std::size_t i = b * piece; i < end; ++i)
-      {
-        const std::array<double, 3> v = f(i);
-        s[0] += v[0];
-        s[1] += v[1];
-        s[2] += v[2];
-      }
-      partial[b] = s;
+      const std::array<double, 3> v = f(i);
+      s[0] += v[0];
+      s[1] += v[1];
+      s[2] += v[2];
     }
-  }, 1);
-  std::array<double, 3> total{0.0, 0.0, 0.0};
-  for(const auto& s : partial)
-  {
-    total[0] += s[0];
-    total[1] += s[1];
-    total[2] += s[2];
-  }
-  return total;
+    return s;
+  });
 }
 
 inline double& coordinate(Vec3& v, int c) { return c == 0 ? v.x : (c == 1 ? v.y : v.z); }
 inline double coordinate(const Vec3& v, int c) { return c == 0 ? v.x : (c == 1 ? v.y : v.z); }
 
-// The operator P of the global scheme, applied without forming it.
+// The operator P of the global scheme, applied without forming it. It keeps W, and W's transpose
+// along the same pattern, in single precision (global_weights rounds W to floats, so that an
+// assembled matrix has the same coefficients): each product streams fewer bytes.
 class Global_operator
 {
 public:
@@ -76,20 +82,23 @@ public:
   // equation (M's other rows are zero); A: the data weights.
   Global_operator(const Csr& nb, const std::vector<double>& W, const std::vector<char>& has_row,
                   const std::vector<double>& A, double lambda, const Execution& exec)
-    : m_nb(nb), m_W(W), m_has_row(has_row), m_A(A), m_lambda(lambda), m_exec(exec)
+    : m_nb(nb), m_has_row(has_row), m_A(A), m_lambda(lambda), m_exec(exec)
   {
     const std::size_t n = nb.rows();
+    resize_large(m_W, nb.items.size());
+    resize_large(m_Wt, nb.items.size());
     // Wt[k], k in row j pointing to i: W_ij, the weight of j in row i (rows are sorted, and the
     // pattern is symmetric)
-    resize_large(m_Wt, nb.items.size());
     for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
       for(std::size_t j = b; j < e; ++j)
         for(Index k = nb.begin(j); k < nb.end(j); ++k)
         {
+          m_W[k] = float(W[k]);
           const Index i = nb.items[k];
           const auto first = nb.items.begin() + nb.begin(i), last = nb.items.begin() + nb.end(i);
           const auto at = std::lower_bound(first, last, Index(j));
-          m_Wt[k] = (at != last && *at == Index(j)) ? W[std::size_t(at - nb.items.begin())] : 0.0;
+          m_Wt[k] = (at != last && *at == Index(j))
+                      ? float(W[std::size_t(at - nb.items.begin())]) : 0.0f;
         }
     });
     resize_large(m_diagonal, n);
@@ -101,7 +110,7 @@ public:
         {
           const Index i = nb.items[k];
           if(m_has_row[i])
-            d += m_A[i] * m_Wt[k] * m_Wt[k];
+            d += m_A[i] * double(m_Wt[k]) * double(m_Wt[k]);
         }
         m_diagonal[j] = (1.0 - lambda) * d + lambda * m_A[j];
       }
@@ -111,8 +120,8 @@ public:
 
   const std::vector<double>& diagonal() const { return m_diagonal; }
 
-  // y = P x
-  void apply(const std::vector<Vec3>& x, std::vector<Vec3>& y)
+  // y = P x; returns the three coordinates of x . y (deterministically, see sum_over_pieces).
+  std::array<double, 3> apply(const std::vector<Vec3>& x, std::vector<Vec3>& y)
   {
     const std::size_t n = m_nb.rows();
     if(y.size() != n)
@@ -127,30 +136,37 @@ public:
         }
         Vec3 s = x[i];
         for(Index k = m_nb.begin(i); k < m_nb.end(i); ++k)
-          s += (-m_W[k]) * x[m_nb.items[k]];
+          s += (-double(m_W[k])) * x[m_nb.items[k]];
         m_t[i] = m_A[i] * s;
       }
     });
     const double smooth = 1.0 - m_lambda;
-    for_blocks(m_exec, n, [&](std::size_t b, std::size_t e) { // y = (1 - l) M^T t + l A x
+    // y = (1 - l) M^T t + l A x
+    return sum_over_pieces(m_exec, n, [&](std::size_t b, std::size_t e) {
+      std::array<double, 3> xy{0.0, 0.0, 0.0};
       for(std::size_t j = b; j < e; ++j)
       {
         Vec3 s = m_t[j];
         for(Index k = m_nb.begin(j); k < m_nb.end(j); ++k)
-          s += (-m_Wt[k]) * m_t[m_nb.items[k]];
-        y[j] = smooth * s + (m_lambda * m_A[j]) * x[j];
+          s += (-double(m_Wt[k])) * m_t[m_nb.items[k]];
+        const Vec3 v = smooth * s + (m_lambda * m_A[j]) * x[j];
+        y[j] = v;
+        xy[0] += x[j].x * v.x;
+        xy[1] += x[j].y * v.y;
+        xy[2] += x[j].z * v.z;
       }
+      return xy;
     });
   }
 
 private:
   const Csr& m_nb;
-  const std::vector<double>& m_W;
   const std::vector<char>& m_has_row;
   const std::vector<double>& m_A;
   double m_lambda;
   Execution m_exec;
-  std::vector<double> m_Wt, m_diagonal;
+  std::vector<float> m_W, m_Wt;
+  std::vector<double> m_diagonal;
   std::vector<Vec3> m_t;
 };
 
@@ -185,37 +201,49 @@ inline bool solve_with_cg(Global_operator& P, const std::vector<Vec3>& B, std::v
   resize_large(p, n);
   resize_large(q, n);
   P.apply(X, q);
-  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+  std::array<double, 3> r2 = sum_over_pieces(exec, n, [&](std::size_t b, std::size_t e) {
+    std::array<double, 3> rr{0.0, 0.0, 0.0};
     for(std::size_t i = b; i < e; ++i)
     {
       r[i] = B[i] - q[i];
       z[i] = (1.0 / d[i]) * r[i];
       p[i] = z[i];
+      rr[0] += r[i].x * r[i].x;
+      rr[1] += r[i].y * r[i].y;
+      rr[2] += r[i].z * r[i].z;
     }
+    return rr;
   });
-  std::array<double, 3> r2 = dot3(r, r), abs_new = dot3(r, z);
+  std::array<double, 3> abs_new = dot3(r, z);
   for(int c = 0; c < 3; ++c)
     if(active[c] && r2[c] < threshold[c])
       active[c] = false;
+  // each pass fuses the vector updates with the dot products that follow them
   for(int it = 0; it < max_iterations && (active[0] || active[1] || active[2]); ++it)
   {
-    P.apply(p, q);
-    const std::array<double, 3> pq = dot3(p, q);
+    const std::array<double, 3> pq = P.apply(p, q);
     std::array<double, 3> alpha{};
     for(int c = 0; c < 3; ++c)
       alpha[c] = active[c] ? abs_new[c] / pq[c] : 0.0;
-    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+    // r.r in [0, 3), r.z in [3, 6)
+    const std::array<double, 6> sums = sum_over_pieces(exec, n, [&](std::size_t b, std::size_t e) {
+      std::array<double, 6> rr_rz{};
       for(std::size_t i = b; i < e; ++i)
         for(int c = 0; c < 3; ++c)
           if(active[c])
           {
             coordinate(X[i], c) += alpha[c] * coordinate(p[i], c);
-            coordinate(r[i], c) -= alpha[c] * coordinate(q[i], c);
-            coordinate(z[i], c) = coordinate(r[i], c) / d[i];
+            const double ri = coordinate(r[i], c) - alpha[c] * coordinate(q[i], c);
+            const double zi = ri / d[i];
+            coordinate(r[i], c) = ri;
+            coordinate(z[i], c) = zi;
+            rr_rz[c] += ri * ri;
+            rr_rz[3 + c] += ri * zi;
           }
+      return rr_rz;
     });
-    r2 = dot3(r, r);
-    const std::array<double, 3> rz = dot3(r, z);
+    const std::array<double, 3> rz{sums[3], sums[4], sums[5]};
+    r2 = {sums[0], sums[1], sums[2]};
     std::array<double, 3> beta{};
     for(int c = 0; c < 3; ++c)
     {
