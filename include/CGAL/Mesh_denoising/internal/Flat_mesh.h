@@ -101,6 +101,33 @@ inline void exp_nonpositive_in_place(float* e, std::size_t n)
 #endif
 }
 
+// Four floats, added and scaled lane by lane: a vector of the compiler's where it has vector
+// extensions (one load and one multiply-add per gathered normal), a plain struct elsewhere.
+#if defined(__GNUC__)
+typedef float Float4 __attribute__((vector_size(16)));
+#else
+struct Float4
+{
+  float v[4] = {0, 0, 0, 0};
+  float& operator[](int i) { return v[i]; }
+  float operator[](int i) const { return v[i]; }
+  Float4& operator+=(const Float4& o) { for(int i = 0; i < 4; ++i) v[i] += o.v[i]; return *this; }
+  friend Float4 operator-(Float4 a, const Float4& b) { for(int i = 0; i < 4; ++i) a.v[i] -= b.v[i]; return a; }
+  friend Float4 operator*(float s, Float4 a) { for(int i = 0; i < 4; ++i) a.v[i] *= s; return a; }
+};
+#endif
+
+inline Float4 to_float4(const Vec3& v)
+{
+  Float4 f{};
+  f[0] = float(v.x);
+  f[1] = float(v.y);
+  f[2] = float(v.z);
+  return f;
+}
+
+inline float squared_length3(const Float4& a) { return a[0] * a[0] + a[1] * a[1] + a[2] * a[2]; }
+
 // Compressed sparse rows: the items of row r are items[offsets[r] .. offsets[r+1]).
 struct Csr
 {

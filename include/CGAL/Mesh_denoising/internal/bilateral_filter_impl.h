@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <algorithm>
 #include <stdexcept>
 #include <type_traits>
@@ -91,6 +92,21 @@ inline double automatic_sigma_s(const Edge_adjacent_statistics& e)
 // from, so that an iteration streams fewer bytes.
 using Local_weight = float;
 
+// The factor the weights of row i are scaled by: 1 / S_i, or 1 / the largest S_j of the row for
+// a face of zero area (1 if that is zero too). It changes no normal, since each is normalised,
+// but keeps the weights near 1 whatever the model's scale (1e-8 or 1e8), far from the limits of
+// single precision, and depends on the row alone, so that a component is filtered the same with
+// or without the others.
+inline double row_area_scale(const Normal_field& field, std::size_t i)
+{
+  const Csr& nb = field.neighbors;
+  double a = field.areas[i];
+  if(!(a > 0))
+    for(Index k = nb.begin(i); k < nb.end(i); ++k)
+      a = std::max(a, field.areas[nb.items[k]]);
+  return a > 0 && std::isfinite(1.0 / a) ? 1.0 / a : 1.0;
+}
+
 // The parts of omega_ij that do not change with the normals: S_j * W_c (Eq. 3 and 5).
 inline std::vector<Local_weight> spatial_weights(const Normal_field& field, double sigma_c,
                                                  const Execution& exec = {})
@@ -107,8 +123,9 @@ inline std::vector<Local_weight> spatial_weights(const Normal_field& field, doub
         return -squared_length(field.centroids[i] - field.centroids[j]) * inv;
       },
       [&](std::size_t i, const float* ei) {
+        const double scale = row_area_scale(field, i);
         for(Index k = nb.begin(i); k < nb.end(i); ++k)
-          w[k] = Local_weight(field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
+          w[k] = Local_weight(scale * field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
       });
   });
   return w;
@@ -134,8 +151,9 @@ std::vector<T> input_weights(const Normal_field& field, double sigma_s, double s
                  squared_length(field.normals[i] - field.normals[j]) * inv_s);
       },
       [&](std::size_t i, const float* ei) {
+        const double scale = row_area_scale(field, i);
         for(Index k = nb.begin(i); k < nb.end(i); ++k)
-          w[k] = T(field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
+          w[k] = T(scale * field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
       });
   });
   return w;
@@ -146,7 +164,9 @@ std::vector<T> input_weights(const Normal_field& field, double sigma_s, double s
 // `recompute_weights`, `w` holds the spatial parts S_j W_c (spatial_weights) and the range term is
 // measured on the current normals inside each iteration, a piece of rows at a time, so that the
 // weights are never stored (this measured faster than a separate pass over all the weights, and
-// than evaluating the symmetric range term once per pair). A face whose weights sum to zero keeps
+// than evaluating the symmetric range term once per pair). The iterations run in single
+// precision, on normals padded to 16 bytes (fewer bytes and instructions per gathered neighbour);
+// the results are normalised again in double precision. A face whose weights sum to zero keeps
 // its normal. Returns false if cancelled.
 inline bool iterate_local(const Normal_field& field, const std::vector<Local_weight>& w,
                           double sigma_s, unsigned iterations, bool recompute_weights,
@@ -154,40 +174,62 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
                           const Execution& exec = {})
 {
   const Csr& nb = field.neighbors;
-  resize_large(out, field.normals.size());
-  std::copy(field.normals.begin(), field.normals.end(), out.begin());
-  std::vector<Vec3> next;
-  resize_large(next, out.size());
-  const double inv = 1.0 / (2.0 * sigma_s * sigma_s);
+  const std::size_t n = nb.rows();
+  std::vector<Float4> cur, next;
+  resize_large(cur, n);
+  resize_large(next, n);
+  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      cur[i] = to_float4(field.normals[i]);
+  });
+  const float inv = float(1.0 / (2.0 * sigma_s * sigma_s));
+  auto finish_row = [&](std::size_t i, const Float4& sum) {
+    const float l2 = squared_length3(sum);
+    if(l2 > 1e-30f && l2 < 1e30f) // the weights are near 1 (row_area_scale): nearly always
+    {
+      next[i] = (1.0f / std::sqrt(l2)) * sum;
+      return;
+    }
+    Vec3 v{double(sum[0]), double(sum[1]), double(sum[2])}; // in double, where l2 cannot underflow
+    next[i] = normalize(v) ? to_float4(v) : cur[i];
+  };
   for(unsigned it = 0; it < iterations; ++it)
   {
-    for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
+    for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
       if(recompute_weights)
       {
         std::vector<float> e;
         for_rows_with_exponentials(
           nb, begin, end, e,
-          [&](std::size_t i, Index j) { return -squared_length(out[i] - out[j]) * inv; },
+          [&](std::size_t i, Index j) { return -squared_length3(cur[i] - cur[j]) * inv; },
           [&](std::size_t i, const float* ei) {
-            Vec3 sum;
+            Float4 sum{};
             for(Index k = nb.begin(i); k < nb.end(i); ++k)
-              sum += double(w[k] * ei[k - nb.begin(i)]) * out[nb.items[k]];
-            next[i] = normalize(sum) ? sum : out[i];
+              sum += (w[k] * ei[k - nb.begin(i)]) * cur[nb.items[k]];
+            finish_row(i, sum);
           });
         return;
       }
       for(std::size_t i = begin; i < end; ++i)
       {
-        Vec3 sum;
+        Float4 sum{};
         for(Index k = nb.begin(i); k < nb.end(i); ++k)
-          sum += double(w[k]) * out[nb.items[k]];
-        next[i] = normalize(sum) ? sum : out[i];
+          sum += w[k] * cur[nb.items[k]];
+        finish_row(i, sum);
       }
     });
-    out.swap(next);
+    cur.swap(next);
     if(!progress(double(it + 1) / double(iterations)))
       return false;
   }
+  resize_large(out, n);
+  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+    {
+      Vec3 v{double(cur[i][0]), double(cur[i][1]), double(cur[i][2])};
+      out[i] = normalize(v) ? v : Vec3{};
+    }
+  });
   return true;
 }
 
