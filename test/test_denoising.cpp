@@ -421,6 +421,27 @@ TEST_CASE(result_scales_with_the_input)
   return 0;
 }
 
+// Widths at the ends of what is accepted: the exponents leave the range of a float, and must give
+// a result all the same (tiny sigma_s: no neighbour counts but one of the same normal; huge: the
+// range term is 1), finite, with unit normals.
+TEST_CASE(extreme_widths)
+{
+  const Mesh m = load(shipped + "/fandisk_noisy.off");
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+    for(bool recompute : {true, false})
+      for(double sigma_s : {1e-30, 1e30})
+        for(double sigma_c : {1e-30, 1e30})
+        {
+          Mesh r = m;
+          auto normals = r.add_property_map<Mesh::Face_index, Vector>("f:n").first;
+          CHECK(MD::denoise_mesh(r, params::scheme(scheme).sigma_s(sigma_s).sigma_c(sigma_c)
+                                      .recompute_weights(recompute).face_normal_map(normals)));
+          CHECK(all_finite(r));
+          CHECK(max_unit_deviation(r, normals) < 1e-12);
+        }
+  return 0;
+}
+
 TEST_CASE(inversion_guard)
 {
   // target normals drawn at random make the plain update invert faces; the guard must not

@@ -111,9 +111,24 @@ struct Float4
   float v[4] = {0, 0, 0, 0};
   float& operator[](int i) { return v[i]; }
   float operator[](int i) const { return v[i]; }
-  Float4& operator+=(const Float4& o) { for(int i = 0; i < 4; ++i) v[i] += o.v[i]; return *this; }
-  friend Float4 operator-(Float4 a, const Float4& b) { for(int i = 0; i < 4; ++i) a.v[i] -= b.v[i]; return a; }
-  friend Float4 operator*(float s, Float4 a) { for(int i = 0; i < 4; ++i) a.v[i] *= s; return a; }
+  Float4& operator+=(const Float4& o)
+  {
+    for(int i = 0; i < 4; ++i)
+      v[i] += o.v[i];
+    return *this;
+  }
+  friend Float4 operator-(Float4 a, const Float4& b)
+  {
+    for(int i = 0; i < 4; ++i)
+      a.v[i] -= b.v[i];
+    return a;
+  }
+  friend Float4 operator*(float s, Float4 a)
+  {
+    for(int i = 0; i < 4; ++i)
+      a.v[i] *= s;
+    return a;
+  }
 };
 #endif
 
@@ -140,7 +155,8 @@ struct Csr
 };
 
 // For the rows [begin, end) of `nb`, in pieces of about 512 items: exponent(i, j) gives the
-// exponent (<= 0) for item j of row i, then row(i, e) receives, for each row, e[k - nb.begin(i)]
+// exponent (<= 0, as a double; clamped to -1000, where NaN goes too, so that it converts to a
+// float) for item j of row i, then row(i, e) receives, for each row, e[k - nb.begin(i)]
 // = e^exponent for its items k. The exponentials go through exp_nonpositive_in_place a piece at a
 // time, so that they vectorise; each value depends on its exponent only, not on the pieces.
 template <typename Exponent, typename Row>
@@ -159,7 +175,7 @@ void for_rows_with_exponentials(const Csr& nb, std::size_t begin, std::size_t en
       buffer.resize(padded);
     for(std::size_t i = r0; i < r1; ++i)
       for(Index k = nb.begin(i); k < nb.end(i); ++k)
-        buffer[k - k0] = static_cast<float>(exponent(i, nb.items[k]));
+        buffer[k - k0] = static_cast<float>(std::max(-1e3, exponent(i, nb.items[k])));
     std::fill(buffer.begin() + count, buffer.begin() + padded, 0.0f);
     exp_nonpositive_in_place(buffer.data(), padded);
     for(std::size_t i = r0; i < r1; ++i)

@@ -182,7 +182,7 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
     for(std::size_t i = b; i < e; ++i)
       cur[i] = to_float4(field.normals[i]);
   });
-  const float inv = float(1.0 / (2.0 * sigma_s * sigma_s));
+  const double inv = 1.0 / (2.0 * sigma_s * sigma_s); // may exceed the float range
   auto finish_row = [&](std::size_t i, const Float4& sum) {
     const float l2 = squared_length3(sum);
     if(l2 > 1e-30f && l2 < 1e30f) // the weights are near 1 (row_area_scale): nearly always
@@ -201,7 +201,7 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
         std::vector<float> e;
         for_rows_with_exponentials(
           nb, begin, end, e,
-          [&](std::size_t i, Index j) { return -squared_length3(cur[i] - cur[j]) * inv; },
+          [&](std::size_t i, Index j) { return -double(squared_length3(cur[i] - cur[j])) * inv; },
           [&](std::size_t i, const float* ei) {
             Float4 sum{};
             for(Index k = nb.begin(i); k < nb.end(i); ++k)
