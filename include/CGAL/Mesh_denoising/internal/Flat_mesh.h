@@ -81,30 +81,11 @@ inline F exp_nonpositive_lanes(F x)
   return x < -87.0f ? zero : scale * p;
 }
 
-// e[i] <- e^e[i] for i < n, n a multiple of 4, with exp_nonpositive_lanes (4 lanes at a time
-// where the compiler has vector extensions; the same operations one by one elsewhere).
-inline void exp_nonpositive_in_place(float* e, std::size_t n)
-{
-#if defined(__GNUC__)
-  typedef float Float4 __attribute__((vector_size(16)));
-  typedef std::uint32_t Uint4 __attribute__((vector_size(16)));
-  for(std::size_t i = 0; i < n; i += 4)
-  {
-    Float4 v;
-    std::memcpy(&v, e + i, sizeof v);
-    v = exp_nonpositive_lanes<Float4, Uint4>(v);
-    std::memcpy(e + i, &v, sizeof v);
-  }
-#else
-  for(std::size_t i = 0; i < n; ++i)
-    e[i] = exp_nonpositive_lanes<float, std::uint32_t>(e[i]);
-#endif
-}
-
 // Four floats, added and scaled lane by lane: a vector of the compiler's where it has vector
 // extensions (one load and one multiply-add per gathered normal), a plain struct elsewhere.
 #if defined(__GNUC__)
 typedef float Float4 __attribute__((vector_size(16)));
+typedef std::uint32_t Uint4 __attribute__((vector_size(16)));
 #else
 struct Float4
 {
@@ -132,6 +113,24 @@ struct Float4
 };
 #endif
 
+// e[i] <- e^e[i] for i < n, n a multiple of 4, with exp_nonpositive_lanes (4 lanes at a time
+// where the compiler has vector extensions; the same operations one by one elsewhere).
+inline void exp_nonpositive_in_place(float* e, std::size_t n)
+{
+#if defined(__GNUC__)
+  for(std::size_t i = 0; i < n; i += 4)
+  {
+    Float4 v;
+    std::memcpy(&v, e + i, sizeof v);
+    v = exp_nonpositive_lanes<Float4, Uint4>(v);
+    std::memcpy(e + i, &v, sizeof v);
+  }
+#else
+  for(std::size_t i = 0; i < n; ++i)
+    e[i] = exp_nonpositive_lanes<float, std::uint32_t>(e[i]);
+#endif
+}
+
 inline Float4 to_float4(const Vec3& v)
 {
   Float4 f{};
@@ -140,6 +139,8 @@ inline Float4 to_float4(const Vec3& v)
   f[2] = float(v.z);
   return f;
 }
+
+inline Vec3 to_vec3(const Float4& f) { return Vec3{double(f[0]), double(f[1]), double(f[2])}; }
 
 inline float squared_length3(const Float4& a) { return a[0] * a[0] + a[1] * a[1] + a[2] * a[2]; }
 

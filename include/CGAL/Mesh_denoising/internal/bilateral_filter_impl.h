@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <algorithm>
 #include <stdexcept>
 #include <type_traits>
@@ -107,28 +106,36 @@ inline double row_area_scale(const Normal_field& field, std::size_t i)
   return a > 0 && std::isfinite(1.0 / a) ? 1.0 / a : 1.0;
 }
 
+// w_ij = row_area_scale(i) * S_j * e^exponent(i, j) for every neighbour pair, kept in precision T.
+template <typename T, typename Exponent>
+std::vector<T> area_weighted_exponentials(const Normal_field& field, const Exponent& exponent,
+                                          const Execution& exec)
+{
+  const Csr& nb = field.neighbors;
+  std::vector<T> w;
+  resize_large(w, nb.items.size());
+  for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
+    std::vector<float> e;
+    for_rows_with_exponentials(nb, begin, end, e, exponent, [&](std::size_t i, const float* ei) {
+      const double scale = row_area_scale(field, i);
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+        w[k] = T(scale * field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
+    });
+  });
+  return w;
+}
+
 // The parts of omega_ij that do not change with the normals: S_j * W_c (Eq. 3 and 5).
 inline std::vector<Local_weight> spatial_weights(const Normal_field& field, double sigma_c,
                                                  const Execution& exec = {})
 {
-  const Csr& nb = field.neighbors;
-  std::vector<Local_weight> w;
-  resize_large(w, nb.items.size());
   const double inv = 1.0 / (2.0 * sigma_c * sigma_c);
-  for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
-    std::vector<float> e;
-    for_rows_with_exponentials(
-      nb, begin, end, e,
-      [&](std::size_t i, Index j) {
-        return -squared_length(field.centroids[i] - field.centroids[j]) * inv;
-      },
-      [&](std::size_t i, const float* ei) {
-        const double scale = row_area_scale(field, i);
-        for(Index k = nb.begin(i); k < nb.end(i); ++k)
-          w[k] = Local_weight(scale * field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
-      });
-  });
-  return w;
+  return area_weighted_exponentials<Local_weight>(
+    field,
+    [&](std::size_t i, Index j) {
+      return -squared_length(field.centroids[i] - field.centroids[j]) * inv;
+    },
+    exec);
 }
 
 // omega_ij = S_j * W_c * W_s measured on the input normals, with one exponential:
@@ -138,25 +145,14 @@ template <typename T>
 std::vector<T> input_weights(const Normal_field& field, double sigma_s, double sigma_c,
                              const Execution& exec = {})
 {
-  const Csr& nb = field.neighbors;
-  std::vector<T> w;
-  resize_large(w, nb.items.size());
   const double inv_c = 1.0 / (2.0 * sigma_c * sigma_c), inv_s = 1.0 / (2.0 * sigma_s * sigma_s);
-  for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
-    std::vector<float> e;
-    for_rows_with_exponentials(
-      nb, begin, end, e,
-      [&](std::size_t i, Index j) {
-        return -(squared_length(field.centroids[i] - field.centroids[j]) * inv_c +
-                 squared_length(field.normals[i] - field.normals[j]) * inv_s);
-      },
-      [&](std::size_t i, const float* ei) {
-        const double scale = row_area_scale(field, i);
-        for(Index k = nb.begin(i); k < nb.end(i); ++k)
-          w[k] = T(scale * field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
-      });
-  });
-  return w;
+  return area_weighted_exponentials<T>(
+    field,
+    [&](std::size_t i, Index j) {
+      return -(squared_length(field.centroids[i] - field.centroids[j]) * inv_c +
+               squared_length(field.normals[i] - field.normals[j]) * inv_s);
+    },
+    exec);
 }
 
 // Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j) from the input normals.
@@ -190,7 +186,7 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
       next[i] = (1.0f / std::sqrt(l2)) * sum;
       return;
     }
-    Vec3 v{double(sum[0]), double(sum[1]), double(sum[2])}; // in double, where l2 cannot underflow
+    Vec3 v = to_vec3(sum); // in double, where l2 cannot underflow
     next[i] = normalize(v) ? to_float4(v) : cur[i];
   };
   for(unsigned it = 0; it < iterations; ++it)
@@ -226,7 +222,7 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
   for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
     for(std::size_t i = b; i < e; ++i)
     {
-      Vec3 v{double(cur[i][0]), double(cur[i][1]), double(cur[i][2])};
+      Vec3 v = to_vec3(cur[i]);
       out[i] = normalize(v) ? v : Vec3{};
     }
   });

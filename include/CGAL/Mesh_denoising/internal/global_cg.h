@@ -201,20 +201,24 @@ inline bool solve_with_cg(Global_operator& P, const std::vector<Vec3>& B, std::v
   resize_large(p, n);
   resize_large(q, n);
   P.apply(X, q);
-  std::array<double, 3> r2 = sum_over_pieces(exec, n, [&](std::size_t b, std::size_t e) {
-    std::array<double, 3> rr{0.0, 0.0, 0.0};
+  // r.r in [0, 3), r.z in [3, 6)
+  const std::array<double, 6> start = sum_over_pieces(exec, n, [&](std::size_t b, std::size_t e) {
+    std::array<double, 6> rr_rz{};
     for(std::size_t i = b; i < e; ++i)
     {
       r[i] = B[i] - q[i];
       z[i] = (1.0 / d[i]) * r[i];
       p[i] = z[i];
-      rr[0] += r[i].x * r[i].x;
-      rr[1] += r[i].y * r[i].y;
-      rr[2] += r[i].z * r[i].z;
+      for(int c = 0; c < 3; ++c)
+      {
+        rr_rz[c] += coordinate(r[i], c) * coordinate(r[i], c);
+        rr_rz[3 + c] += coordinate(r[i], c) * coordinate(z[i], c);
+      }
     }
-    return rr;
+    return rr_rz;
   });
-  std::array<double, 3> abs_new = dot3(r, z);
+  std::array<double, 3> r2{start[0], start[1], start[2]};
+  std::array<double, 3> abs_new{start[3], start[4], start[5]};
   for(int c = 0; c < 3; ++c)
     if(active[c] && r2[c] < threshold[c])
       active[c] = false;
