@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <filesystem>
 #include <iomanip>
 #include <string>
@@ -670,6 +671,75 @@ TEST_CASE(exponential_is_accurate)
     });
   CHECK(rows_seen == nb.rows());
   CHECK(same);
+  return 0;
+}
+
+// The fused range sum of Scheme I (four items at a time, the last group filled up with weight
+// zero) against the same sum in double precision with std::exp, relative to the sum of the
+// weights (where the weights vanish in single precision, to their size times e^-87): rows of 0
+// to 9 items, the last
+// ones at the very end of the arrays, so that no group reads past them (the sanitizer build
+// checks that too).
+TEST_CASE(fused_range_sum_matches_double_precision)
+{
+#if defined(CGAL_MESH_DENOISING_FUSED_RANGE_ROWS)
+  namespace MDI = MD::internal;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<MDI::Float4> normals(50);
+  for(auto& n : normals)
+  {
+    MDI::Vec3 v{u(rng), u(rng), u(rng)};
+    MDI::normalize(v);
+    n = MDI::to_float4(v);
+  }
+  MDI::Csr nb;
+  std::vector<float> w;
+  std::vector<MDI::Index> row_of;
+  for(int r = 0; r < 60; ++r)
+  {
+    const int count = r % 10;
+    for(int k = 0; k < count; ++k)
+    {
+      nb.items.push_back(MDI::Index(rng() % normals.size()));
+      w.push_back(float(0.5 + 0.5 * u(rng)));
+    }
+    nb.offsets.push_back(MDI::Index(nb.items.size()));
+    row_of.push_back(MDI::Index(rng() % normals.size()));
+  }
+  double worst = 0;
+  for(float scale : {-0.5f, -3.0f, -12.5f, -60.0f})
+    for(std::size_t r = 0; r < nb.rows(); ++r)
+    {
+      const std::size_t i = row_of[r];
+      const MDI::Float4 got = MDI::fused_range_sum(normals.data(), nb.items.data(), w.data(),
+                                                   w.size(), nb.begin(r), nb.end(r), i, scale);
+      double want[3] = {0, 0, 0}, size = 0, floor = 0;
+      for(MDI::Index k = nb.begin(r); k < nb.end(r); ++k)
+      {
+        const MDI::Float4& nj = normals[nb.items[k]];
+        double l2 = 0;
+        for(int c = 0; c < 3; ++c)
+          l2 += (double(nj[c]) - double(normals[i][c])) * (double(nj[c]) - double(normals[i][c]));
+        const double weight = double(w[k]) * std::exp(double(scale) * l2);
+        for(int c = 0; c < 3; ++c)
+          want[c] += weight * double(nj[c]);
+        size += weight;
+        floor += double(w[k]) * 1e-37; // single precision flushes e^x to zero below e^-87
+      }
+      CHECK(got[3] == 0.0f);
+      for(int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(double(got[c]) - want[c]) / (size + floor));
+      if(nb.begin(r) == nb.end(r))
+        CHECK(got[0] == 0.0f && got[1] == 0.0f && got[2] == 0.0f);
+    }
+  std::cout << "largest error of the fused range sum, relative to the sum of its weights: "
+            << worst << std::endl;
+  // each weight within (3e-7 + 1.2e-7 |x|) e^x (the exponential, x rounded twice), |x| <= 87
+  CHECK(worst < 1.2e-5);
+#else
+  std::cout << "no fused range sum in this build (no SSE2): nothing to compare" << std::endl;
+#endif
   return 0;
 }
 

@@ -12,6 +12,10 @@
 
 #include <CGAL/Mesh_denoising/internal/parallel.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,6 +24,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -98,6 +103,7 @@ struct Float4
       v[i] += o.v[i];
     return *this;
   }
+  friend Float4 operator+(Float4 a, const Float4& b) { return a += b; }
   friend Float4 operator-(Float4 a, const Float4& b)
   {
     for(int i = 0; i < 4; ++i)
@@ -143,6 +149,56 @@ inline Float4 to_float4(const Vec3& v)
 inline Vec3 to_vec3(const Float4& f) { return Vec3{double(f[0]), double(f[1]), double(f[2])}; }
 
 inline float squared_length3(const Float4& a) { return a[0] * a[0] + a[1] * a[1] + a[2] * a[2]; }
+
+#if defined(__GNUC__) && defined(__SSE2__)
+#define CGAL_MESH_DENOISING_FUSED_RANGE_ROWS 1
+// sum_k w[k] e^(scale |normals[i] - normals[j_k]|^2) normals[j_k] over the items k in [b, e) of
+// a row i with neighbours j_k = items[k], scale <= 0 (a float, finite): the bilateral sum of
+// Scheme I with the range term measured on the spot. Four items at a time in SSE registers:
+// their four normals are gathered once, for the exponent and for the sum, the four squared
+// lengths come from one transpose, and the four exponentials from one exp_nonpositive_lanes.
+// The last group of a row is filled up with its last item under a weight of zero, so nothing
+// outside [b, e) is read. The products are added in item order, as one at a time would.
+inline Float4 fused_range_sum(const Float4* normals, const Index* items, const float* w,
+                              std::size_t w_size, Index b, Index e, std::size_t i, float scale)
+{
+  const __m128 ci = normals[i];
+  __m128 sum = _mm_setzero_ps();
+  for(Index k = b; k < e; k += 4)
+  {
+    const Index left = e - k; // >= 1
+    const Index q1 = k + (left > 1 ? 1 : 0), q2 = k + (left > 2 ? 2 : 0),
+                q3 = k + (left > 3 ? 3 : 0);
+    const __m128 n0 = normals[items[k]], n1 = normals[items[q1]], n2 = normals[items[q2]],
+                 n3 = normals[items[q3]];
+    const __m128 d0 = _mm_sub_ps(n0, ci), d1 = _mm_sub_ps(n1, ci), d2 = _mm_sub_ps(n2, ci),
+                 d3 = _mm_sub_ps(n3, ci);
+    const __m128 s0 = _mm_mul_ps(d0, d0), s1 = _mm_mul_ps(d1, d1), s2 = _mm_mul_ps(d2, d2),
+                 s3 = _mm_mul_ps(d3, d3);
+    const __m128 t0 = _mm_unpacklo_ps(s0, s1), t1 = _mm_unpackhi_ps(s0, s1),
+                 t2 = _mm_unpacklo_ps(s2, s3), t3 = _mm_unpackhi_ps(s2, s3);
+    const __m128 l2 = _mm_add_ps(_mm_add_ps(_mm_movelh_ps(t0, t2), _mm_movehl_ps(t2, t0)),
+                                 _mm_movelh_ps(t1, t3));
+    const __m128 ex = exp_nonpositive_lanes<Float4, Uint4>(_mm_mul_ps(l2, _mm_set1_ps(scale)));
+    // the weights of the group's items, zero in the lanes past the row's end (read from the
+    // next row, but for the array's last items)
+    __m128 wk;
+    if(k + 4 <= w_size)
+      wk = _mm_and_ps(_mm_loadu_ps(w + k),
+                      _mm_castsi128_ps(_mm_cmplt_epi32(_mm_setr_epi32(0, 1, 2, 3),
+                                                       _mm_set1_epi32(int(left)))));
+    else
+      wk = _mm_setr_ps(w[k], left > 1 ? w[q1] : 0.0f, left > 2 ? w[q2] : 0.0f,
+                       left > 3 ? w[q3] : 0.0f);
+    const __m128 we = _mm_mul_ps(wk, ex);
+    sum = _mm_add_ps(sum, _mm_mul_ps(_mm_shuffle_ps(we, we, _MM_SHUFFLE(0, 0, 0, 0)), n0));
+    sum = _mm_add_ps(sum, _mm_mul_ps(_mm_shuffle_ps(we, we, _MM_SHUFFLE(1, 1, 1, 1)), n1));
+    sum = _mm_add_ps(sum, _mm_mul_ps(_mm_shuffle_ps(we, we, _MM_SHUFFLE(2, 2, 2, 2)), n2));
+    sum = _mm_add_ps(sum, _mm_mul_ps(_mm_shuffle_ps(we, we, _MM_SHUFFLE(3, 3, 3, 3)), n3));
+  }
+  return sum;
+}
+#endif
 
 // Compressed sparse rows: the items of row r are items[offsets[r] .. offsets[r+1]).
 struct Csr
@@ -271,8 +327,8 @@ struct Edge_sums
 
 // Face neighbourhoods N_I (shared edge) or N_II (shared vertex), the face itself excluded, in
 // increasing face index. Both are symmetric: j in N(i) iff i in N(j). If `sums` is given, it
-// receives, per face, the sums of |c_i - c_j| and |n_i - n_j| over its edge neighbours, whatever
-// neighbourhood is built.
+// receives, per face i, the sums of |c_i - c_j| and |n_i - n_j| over its edge neighbours j > i
+// (each edge-adjacent pair once), whatever neighbourhood is built.
 inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
                           const Execution& exec = {}, Edge_sums* sums = nullptr,
                           const std::vector<Vec3>* centroids = nullptr,
@@ -287,50 +343,58 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
     sums->normal_difference.assign(nf, 0.0);
     sums->count.assign(nf, 0);
   }
-  // Calls emit(j, shares_an_edge) for each neighbour j of face i, in increasing order: a merge
-  // of the three sorted vertex -> faces rows of f_i, in which a face sharing an edge with f_i
-  // appears twice (once per shared vertex) and f_i itself three times.
-  // (The rows are copied behind one another, each closed by a mark above every face index, so
-  // that the merge runs without tests for the ends of the rows.)
+  // The vertex -> faces rows copied behind one another, each closed by a mark above every face
+  // index, so that the merges below run without tests for the ends of the rows.
   constexpr Index end_mark = std::numeric_limits<Index>::max();
-  auto for_each_neighbor = [&](Index i, std::vector<Index>& rows, auto&& emit) {
-    rows.clear();
-    std::size_t start[3];
-    for(int c = 0; c < 3; ++c)
+  const std::size_t nv = m.number_of_vertices();
+  std::vector<Index> marked_offsets, marked;
+  resize_large(marked_offsets, nv);
+  resize_large(marked, m.vertex_faces.items.size() + nv);
+  for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t v = begin; v < end; ++v)
     {
-      const Index v = m.faces[i][c];
-      start[c] = rows.size();
-      rows.insert(rows.end(), m.vertex_faces.items.begin() + m.vertex_faces.begin(v),
-                  m.vertex_faces.items.begin() + m.vertex_faces.end(v));
-      rows.push_back(end_mark);
+      const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
+      const std::size_t o = std::size_t(b) + v; // the rows before v and their marks
+      marked_offsets[v] = Index(o);
+      std::copy(m.vertex_faces.items.begin() + b, m.vertex_faces.items.begin() + e,
+                marked.begin() + o);
+      marked[o + (e - b)] = end_mark;
     }
-    const Index* a = rows.data() + start[0];
-    const Index* b = rows.data() + start[1];
-    const Index* c = rows.data() + start[2];
+  });
+  // Writes the neighbours of face i to out (room for all the items of its three rows), in
+  // increasing order, and those after it that share an edge with it to edge_out (the same room),
+  // so that each edge-adjacent pair is counted once; returns
+  // their numbers. A merge of the three sorted rows of the vertices of f_i, in which a face
+  // sharing an edge with f_i appears twice (once per shared vertex) and f_i itself three times.
+  // It has no branches but its loop: each face found is written, then kept or not by how far
+  // the write position moves.
+  auto neighbors_of = [&](Index i, Index* out, Index* edge_out) {
+    const Index* a = marked.data() + marked_offsets[m.faces[i][0]];
+    const Index* b = marked.data() + marked_offsets[m.faces[i][1]];
+    const Index* c = marked.data() + marked_offsets[m.faces[i][2]];
+    std::size_t count = 0, edges = 0;
     Index last = end_mark;
-    int copies = 0;
+    unsigned copies = 0;
     for(;;)
     {
       const Index j = std::min(std::min(*a, *b), *c);
-      if(j == end_mark)
-        break;
-      const bool in_a = *a == j, in_b = *b == j, in_c = *c == j;
+      const unsigned in_a = *a == j, in_b = *b == j, in_c = *c == j;
       a += in_a;
       b += in_b;
       c += in_c;
-      const int n = int(in_a) + int(in_b) + int(in_c);
-      if(j == last) // a face listed twice in one row (a degenerate face with a repeated vertex)
-        copies += n;
-      else
-      {
-        if(last != end_mark && last != i)
-          emit(last, copies >= 2);
-        last = j;
-        copies = n;
-      }
+      // a new face closes the one before (j == last only where a degenerate face with a
+      // repeated vertex is listed twice in one row)
+      const bool closes = j != last && last != end_mark && last != i;
+      out[count] = last;
+      edge_out[edges] = last;
+      count += closes && (vertex_neighborhood || copies >= 2);
+      edges += closes && copies >= 2 && last > i;
+      copies = (j == last ? copies : 0u) + in_a + in_b + in_c;
+      last = j;
+      if(j == end_mark)
+        break;
     }
-    if(last != end_mark && last != i)
-      emit(last, copies >= 2);
+    return std::make_pair(count, edges);
   };
   // One pass over fixed pieces of the faces, each into its own buffer, then the buffers are
   // concatenated: the same arrays whatever the number of threads.
@@ -338,35 +402,39 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   const std::size_t pieces = (nf + piece - 1) / piece;
   std::vector<std::vector<Index>> buffers(pieces);
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
-    std::vector<Index> rows;
+    std::vector<Index> edge_items;
     for(std::size_t b = first_piece; b < last_piece; ++b)
     {
       std::vector<Index>& items = buffers[b];
-      items.reserve(16 * piece);
       const std::size_t end = std::min(nf, (b + 1) * piece);
+      std::size_t used = 0;
       for(std::size_t i = b * piece; i < end; ++i)
       {
-        const std::size_t before = items.size();
-        double distance = 0, difference = 0;
-        Index edge_count = 0;
-        for_each_neighbor(Index(i), rows, [&](Index j, bool edge) {
-          if(vertex_neighborhood || edge)
-            items.push_back(j);
-          if(sums && edge)
-          {
-            distance += std::sqrt(squared_length((*centroids)[i] - (*centroids)[j]));
-            difference += std::sqrt(squared_length((*normals)[i] - (*normals)[j]));
-            ++edge_count;
-          }
-        });
-        n.offsets[i + 1] = Index(items.size() - before);
+        std::size_t room = 0;
+        for(Index v : m.faces[i])
+          room += m.vertex_faces.end(v) - m.vertex_faces.begin(v);
+        if(items.size() < used + room)
+          items.resize(std::max(used + room, 2 * items.size() + 16 * piece));
+        if(edge_items.size() < room)
+          edge_items.resize(room);
+        const auto found = neighbors_of(Index(i), items.data() + used, edge_items.data());
+        used += found.first;
+        n.offsets[i + 1] = Index(found.first);
         if(sums)
         {
+          double distance = 0, difference = 0;
+          for(std::size_t k = 0; k < found.second; ++k)
+          {
+            const Index j = edge_items[k];
+            distance += std::sqrt(squared_length((*centroids)[i] - (*centroids)[j]));
+            difference += std::sqrt(squared_length((*normals)[i] - (*normals)[j]));
+          }
           sums->centroid_distance[i] = distance;
           sums->normal_difference[i] = difference;
-          sums->count[i] = edge_count;
+          sums->count[i] = Index(found.second);
         }
       }
+      items.resize(used);
     }
   }, 1);
   for(std::size_t i = 0; i < nf; ++i)

@@ -179,6 +179,10 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
       cur[i] = to_float4(field.normals[i]);
   });
   const double inv = 1.0 / (2.0 * sigma_s * sigma_s); // may exceed the float range
+  // where it does not, the range term is measured in single precision, fused with the sum
+  const bool fused = inv < 1e30;
+  const float scale = fused ? -float(inv) : 0.0f;
+  (void)scale;
   auto finish_row = [&](std::size_t i, const Float4& sum) {
     const float l2 = squared_length3(sum);
     if(l2 > 1e-30f && l2 < 1e30f) // the weights are near 1 (row_area_scale): nearly always
@@ -192,6 +196,15 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
   for(unsigned it = 0; it < iterations; ++it)
   {
     for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
+#if defined(CGAL_MESH_DENOISING_FUSED_RANGE_ROWS)
+      if(recompute_weights && fused)
+      {
+        for(std::size_t i = begin; i < end; ++i)
+          finish_row(i, fused_range_sum(cur.data(), nb.items.data(), w.data(), w.size(), nb.begin(i),
+                                        nb.end(i), i, scale));
+        return;
+      }
+#endif
       if(recompute_weights)
       {
         std::vector<float> e;
@@ -470,46 +483,94 @@ inline void limit_steps(const Flat_mesh& m, const std::vector<Vec3>& x, std::vec
 // x_v <- x_v + 1/|F(v)| sum_{j in F(v)} n_j (n_j . (c_j - x_v)), with the centroids c_j of the
 // current positions. Fixed vertices do not move. With `prevent_inversions`, no iteration
 // inverts a face (see limit_steps). Returns false if cancelled.
+//
+// The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
+// per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
+// not change: each iteration then gathers one vector per incident face instead of a normal and
+// a centroid. o is the centre of the bounding box, so that the two terms stay of the size of
+// the mesh, not of its distance from the origin, and cancel no more than the direct form.
 inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
                             unsigned iterations, std::vector<Vec3>& x, const Progress& progress,
                             bool prevent_inversions = false, const Execution& exec = {})
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
-  std::vector<Vec3> centroids, step;
-  resize_large(centroids, nf);
-  resize_large(step, nv);
+  if(iterations == 0 || nv == 0)
+    return true;
+  Vec3 lo = x[0], hi = x[0];
+  for(const Vec3& p : x)
+  {
+    lo = Vec3{std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = Vec3{std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const Vec3 o = 0.5 * (lo + hi);
+  // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
+  std::vector<std::array<double, 7>> frame;
+  resize_large(frame, nv);
+  for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t v = begin; v < end; ++v)
+    {
+      const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
+      std::array<double, 7> a{};
+      if(!m.is_fixed[v] && b != e)
+      {
+        for(Index k = b; k < e; ++k)
+        {
+          const Vec3& n = normals[m.vertex_faces.items[k]];
+          a[0] += n.x * n.x; a[1] += n.x * n.y; a[2] += n.x * n.z;
+          a[3] += n.y * n.y; a[4] += n.y * n.z; a[5] += n.z * n.z;
+        }
+        a[6] = 1.0 / double(e - b);
+        for(int c = 0; c < 6; ++c)
+          a[c] *= a[6];
+      }
+      frame[v] = a;
+    }
+  });
+  std::vector<Vec3> g, step;
+  resize_large(g, nf);
+  if(prevent_inversions)
+    resize_large(step, nv);
   for(unsigned it = 0; it < iterations; ++it)
   {
     for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
       for(std::size_t f = begin; f < end; ++f)
       {
         const auto& t = m.faces[f];
-        centroids[f] = one_third * (x[t[0]] + x[t[1]] + x[t[2]]);
+        const Vec3 c = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
+        g[f] = dot(normals[f], c) * normals[f];
       }
     });
-    for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t v = begin; v < end; ++v)
-    {
-      const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
-      Vec3 d;
-      if(!m.is_fixed[v] && b != e)
-      {
-        for(Index k = b; k < e; ++k)
-        {
-          const Index f = m.vertex_faces.items[k];
-          d += dot(normals[f], centroids[f] - x[v]) * normals[f];
-        }
-        d = (1.0 / double(e - b)) * d;
-      }
-      step[v] = d;
-    }
-    });
-    if(prevent_inversions)
-      limit_steps(m, x, step);
+    // Each vertex reads only its own position and the g of this iteration, so the step can be
+    // applied in the same pass unless it is to be limited first.
     for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
       for(std::size_t v = begin; v < end; ++v)
-        x[v] += step[v];
+      {
+        const std::array<double, 7>& a = frame[v];
+        Vec3 d;
+        if(a[6] != 0)
+        {
+          Vec3 s;
+          for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+            s += g[m.vertex_faces.items[k]];
+          const Vec3 p = x[v] - o;
+          d = Vec3{a[6] * s.x - (a[0] * p.x + a[1] * p.y + a[2] * p.z),
+                   a[6] * s.y - (a[1] * p.x + a[3] * p.y + a[4] * p.z),
+                   a[6] * s.z - (a[2] * p.x + a[4] * p.y + a[5] * p.z)};
+        }
+        if(prevent_inversions)
+          step[v] = d;
+        else if(a[6] != 0)
+          x[v] += d;
+      }
     });
+    if(prevent_inversions)
+    {
+      limit_steps(m, x, step);
+      for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t v = begin; v < end; ++v)
+          x[v] += step[v];
+      });
+    }
     if(!progress(double(it + 1) / double(iterations)))
       return false;
   }
