@@ -253,68 +253,136 @@ struct Flat_mesh
   std::size_t number_of_faces() const { return faces.size(); }
 };
 
-// Reads `tm` once. Throws std::invalid_argument if a face is not a triangle.
+// Reads `tm` once. Throws std::invalid_argument if a face is not a triangle. With a parallel
+// `exec`, the descriptors are first listed in arrays (a FaceListGraph's ranges need not be
+// random access) and the maps are read from several threads.
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap,
           typename FaceIndexMap, typename VertexConstrainedMap>
 Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim,
-                         FaceIndexMap fim, VertexConstrainedMap vcm)
+                         FaceIndexMap fim, VertexConstrainedMap vcm, const Execution& exec = {})
 {
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   Flat_mesh m;
   const std::size_t nv = num_vertices(tm);
   const std::size_t nf = num_faces(tm);
   resize_large(m.points, nv);
   m.is_fixed.assign(nv, 0);
   resize_large(m.faces, nf);
+  // per face: bit k set if the opposite of its k-th halfedge is a border halfedge
+  std::vector<unsigned char> border(nf, 0);
+  bool not_triangle = false;
 
-  for(auto v : vertices(tm))
-  {
+  auto read_vertex = [&](vertex_descriptor v) {
     const Index i = static_cast<Index>(get(vim, v));
     const auto& p = get(vpm, v);
     m.points[i] = Vec3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
     if(get(vcm, v))
       m.is_fixed[i] = 1;
-  }
-
-  // A vertex is on an open boundary if one of its edges is; found from the faces' halfedges,
-  // which reaches every fan of a pinched vertex. A vertex of no face has nothing to follow and
-  // is fixed too.
-  std::vector<char> in_face(nv, 0);
-  for(auto f : faces(tm))
-  {
+  };
+  // false if the face is not a triangle
+  auto read_face = [&](face_descriptor f) {
     const Index fi = static_cast<Index>(get(fim, f));
     int k = 0;
+    unsigned char b = 0;
     for(auto h : halfedges_around_face(halfedge(f, tm), tm))
     {
       if(k == 3)
-        throw std::invalid_argument("Mesh_denoising: the mesh has a face that is not a triangle");
-      const Index v = static_cast<Index>(get(vim, target(h, tm)));
-      m.faces[fi][k++] = v;
-      in_face[v] = 1;
+        return false;
+      m.faces[fi][k] = static_cast<Index>(get(vim, target(h, tm)));
       if(CGAL::is_border(opposite(h, tm), tm))
+        b |= static_cast<unsigned char>(1u << k);
+      ++k;
+    }
+    border[fi] = b;
+    return k == 3;
+  };
+  if(exec.parallel)
+  {
+    const std::vector<vertex_descriptor> vd(vertices(tm).begin(), vertices(tm).end());
+    const std::vector<face_descriptor> fd(faces(tm).begin(), faces(tm).end());
+    std::vector<char> bad(fd.size(), 0);
+    for_blocks(exec, vd.size(), [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        read_vertex(vd[i]);
+    });
+    for_blocks(exec, fd.size(), [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        bad[i] = !read_face(fd[i]);
+    });
+    not_triangle = std::find(bad.begin(), bad.end(), char(1)) != bad.end();
+  }
+  else
+  {
+    for(auto v : vertices(tm))
+      read_vertex(v);
+    for(auto f : faces(tm))
+      if(!read_face(f))
       {
-        m.is_fixed[v] = 1;
-        m.is_fixed[get(vim, source(h, tm))] = 1;
+        not_triangle = true;
+        break;
+      }
+  }
+  if(not_triangle)
+    throw std::invalid_argument("Mesh_denoising: the mesh has a face that is not a triangle");
+
+  // vertex -> faces, by counting sort so that each row is ordered by face index: the faces cut
+  // into one run per thread, each counted and then placed behind the runs before it (the rows
+  // are the same for any number of runs)
+  const std::size_t chunks = std::min<std::size_t>(thread_count(exec), 16),
+                    per_chunk = (nf + chunks - 1) / chunks;
+  std::vector<std::vector<Index>> count(chunks);
+  for_blocks(exec, chunks, [&](std::size_t c0, std::size_t c1) {
+    for(std::size_t c = c0; c < c1; ++c)
+    {
+      count[c].assign(nv, 0);
+      for(std::size_t f = c * per_chunk; f < std::min(nf, (c + 1) * per_chunk); ++f)
+        for(Index v : m.faces[f])
+          ++count[c][v];
+    }
+  }, 1);
+  resize_large(m.vertex_faces.offsets, nv + 1, Index(0));
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    Index total = 0;
+    for(std::size_t c = 0; c < chunks; ++c)
+      total += count[c][v];
+    m.vertex_faces.offsets[v + 1] = m.vertex_faces.offsets[v] + total;
+  }
+  for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t v = begin; v < end; ++v)
+    {
+      Index at = m.vertex_faces.offsets[v]; // count[c][v] becomes where run c writes row v
+      for(std::size_t c = 0; c < chunks; ++c)
+      {
+        const Index k = count[c][v];
+        count[c][v] = at;
+        at += k;
       }
     }
-    if(k != 3)
-      throw std::invalid_argument("Mesh_denoising: the mesh has a face that is not a triangle");
-  }
-  for(std::size_t v = 0; v < nv; ++v)
-    if(!in_face[v])
-      m.is_fixed[v] = 1;
-
-  // vertex -> faces, by counting sort so that each row is ordered by face index
-  m.vertex_faces.offsets.assign(nv + 1, 0);
-  for(const auto& f : m.faces)
-    for(Index v : f)
-      ++m.vertex_faces.offsets[v + 1];
-  for(std::size_t v = 0; v < nv; ++v)
-    m.vertex_faces.offsets[v + 1] += m.vertex_faces.offsets[v];
+  });
   resize_large(m.vertex_faces.items, 3 * nf);
-  std::vector<Index> fill(m.vertex_faces.offsets.begin(), m.vertex_faces.offsets.end() - 1);
-  for(Index f = 0; f < nf; ++f)
-    for(Index v : m.faces[f])
-      m.vertex_faces.items[fill[v]++] = f;
+  for_blocks(exec, chunks, [&](std::size_t c0, std::size_t c1) {
+    for(std::size_t c = c0; c < c1; ++c)
+      for(std::size_t f = c * per_chunk; f < std::min(nf, (c + 1) * per_chunk); ++f)
+        for(Index v : m.faces[f])
+          m.vertex_faces.items[count[c][v]++] = Index(f);
+  }, 1);
+
+  // A vertex is on an open boundary if one of its edges is; found from the faces' halfedges,
+  // which reaches every fan of a pinched vertex: the k-th halfedge of a face runs from its
+  // corner k - 1 to its corner k. A vertex of no face has nothing to follow and is fixed too.
+  for(std::size_t f = 0; f < nf; ++f)
+    if(border[f])
+      for(int k = 0; k < 3; ++k)
+        if(border[f] & (1u << k))
+        {
+          m.is_fixed[m.faces[f][k]] = 1;
+          m.is_fixed[m.faces[f][(k + 2) % 3]] = 1;
+        }
+  for(std::size_t v = 0; v < nv; ++v)
+    if(m.vertex_faces.begin(v) == m.vertex_faces.end(v))
+      m.is_fixed[v] = 1;
   return m;
 }
 
@@ -347,9 +415,7 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   // index, so that the merges below run without tests for the ends of the rows.
   constexpr Index end_mark = std::numeric_limits<Index>::max();
   const std::size_t nv = m.number_of_vertices();
-  std::vector<Index> marked_offsets, marked;
-  resize_large(marked_offsets, nv);
-  resize_large(marked, m.vertex_faces.items.size() + nv);
+  Scratch<Index> marked_offsets(nv), marked(m.vertex_faces.items.size() + nv);
   for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
     for(std::size_t v = begin; v < end; ++v)
     {
@@ -357,7 +423,7 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
       const std::size_t o = std::size_t(b) + v; // the rows before v and their marks
       marked_offsets[v] = Index(o);
       std::copy(m.vertex_faces.items.begin() + b, m.vertex_faces.items.begin() + e,
-                marked.begin() + o);
+                marked.data() + o);
       marked[o + (e - b)] = end_mark;
     }
   });
@@ -396,29 +462,40 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
     }
     return std::make_pair(count, edges);
   };
-  // One pass over fixed pieces of the faces, each into its own buffer, then the buffers are
-  // concatenated: the same arrays whatever the number of threads.
+  // One pass over fixed pieces of the faces, each writing from a bound on the room its faces
+  // can need (the lengths of their rows), then the pieces are copied behind one another into
+  // an array of the exact size: the same arrays whatever the number of threads.
   constexpr std::size_t piece = 4096;
   const std::size_t pieces = (nf + piece - 1) / piece;
-  std::vector<std::vector<Index>> buffers(pieces);
+  std::vector<std::size_t> bound(pieces + 1, 0), used(pieces, 0);
+  auto room_of = [&](std::size_t i) {
+    std::size_t room = 0;
+    for(Index v : m.faces[i])
+      room += m.vertex_faces.end(v) - m.vertex_faces.begin(v);
+    return room;
+  };
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+      for(std::size_t i = b * piece; i < std::min(nf, (b + 1) * piece); ++i)
+        bound[b + 1] += room_of(i) - 2; // f_i itself is in each of its rows: 3 items it
+                                        // does not keep, less the slot written past the last
+  }, 1);
+  for(std::size_t b = 0; b < pieces; ++b)
+    bound[b + 1] += bound[b];
+  Scratch<Index> written(bound[pieces]);
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
     std::vector<Index> edge_items;
     for(std::size_t b = first_piece; b < last_piece; ++b)
     {
-      std::vector<Index>& items = buffers[b];
+      Index* items = written.data() + bound[b];
       const std::size_t end = std::min(nf, (b + 1) * piece);
-      std::size_t used = 0;
       for(std::size_t i = b * piece; i < end; ++i)
       {
-        std::size_t room = 0;
-        for(Index v : m.faces[i])
-          room += m.vertex_faces.end(v) - m.vertex_faces.begin(v);
-        if(items.size() < used + room)
-          items.resize(std::max(used + room, 2 * items.size() + 16 * piece));
+        const std::size_t room = room_of(i);
         if(edge_items.size() < room)
           edge_items.resize(room);
-        const auto found = neighbors_of(Index(i), items.data() + used, edge_items.data());
-        used += found.first;
+        const auto found = neighbors_of(Index(i), items + used[b], edge_items.data());
+        used[b] += found.first;
         n.offsets[i + 1] = Index(found.first);
         if(sums)
         {
@@ -434,7 +511,6 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
           sums->count[i] = Index(found.second);
         }
       }
-      items.resize(used);
     }
   }, 1);
   for(std::size_t i = 0; i < nf; ++i)
@@ -442,10 +518,8 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   resize_large(n.items, std::size_t(n.offsets[nf]));
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
     for(std::size_t b = first_piece; b < last_piece; ++b)
-    {
-      std::copy(buffers[b].begin(), buffers[b].end(), n.items.begin() + n.offsets[b * piece]);
-      std::vector<Index>().swap(buffers[b]);
-    }
+      std::copy(written.data() + bound[b], written.data() + bound[b] + used[b],
+                n.items.begin() + n.offsets[b * piece]);
   }, 1);
   return n;
 }

@@ -13,10 +13,13 @@
 #if defined(CGAL_LINKED_WITH_TBB)
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #endif
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -50,6 +53,18 @@ Execution execution_of()
                 "CGAL::TBB_support, or use CGAL::Parallel_if_available_tag");
   return Execution{false};
 #endif
+}
+
+// How many threads `e` may run on.
+inline std::size_t thread_count(const Execution& e)
+{
+#if defined(CGAL_LINKED_WITH_TBB)
+  if(e.parallel)
+    return std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+#else
+  (void)e;
+#endif
+  return 1;
 }
 
 // Calls body(begin, end) on pieces of [0, n) that cover it once; a piece has at least `grain`
@@ -95,6 +110,40 @@ void resize_large(std::vector<T, A>& v, std::size_t n, const T& value = T())
 #endif
   v.assign(n, value);
 }
+
+// n items of a trivially constructible T, left uninitialised, for scratch space that is written
+// before it is read: a fresh buffer comes zeroed from the kernel anyway, and skipping a second
+// zero-fill saves a pass over memory (the largest buffers reach tens of MB per million faces).
+// Large ones get the huge-page advice of resize_large.
+template <typename T>
+class Scratch
+{
+  static_assert(std::is_trivially_default_constructible<T>::value &&
+                  std::is_trivially_destructible<T>::value,
+                "Scratch holds plain data only");
+
+public:
+  explicit Scratch(std::size_t n) : m_data(new T[n > 0 ? n : 1]), m_size(n)
+  {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::size_t huge = std::size_t(2) << 20;
+    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(m_data.get());
+    const std::uintptr_t first = (begin + huge - 1) & ~std::uintptr_t(huge - 1);
+    const std::uintptr_t last = (begin + n * sizeof(T)) & ~std::uintptr_t(huge - 1);
+    if(n * sizeof(T) >= 2 * huge && last > first)
+      ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+  }
+  T* data() { return m_data.get(); }
+  const T* data() const { return m_data.get(); }
+  T& operator[](std::size_t i) { return m_data[i]; }
+  const T& operator[](std::size_t i) const { return m_data[i]; }
+  std::size_t size() const { return m_size; }
+
+private:
+  std::unique_ptr<T[]> m_data;
+  std::size_t m_size;
+};
 
 } // namespace internal
 } // namespace Mesh_denoising

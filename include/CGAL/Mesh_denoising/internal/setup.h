@@ -141,7 +141,7 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
 
   Problem p;
   p.callback = to_function(get_parameter(np, CGAL::internal_np::callback));
-  p.mesh = make_flat_mesh(tm, vpm, vim, fim, vcm);
+  p.mesh = make_flat_mesh(tm, vpm, vim, fim, vcm, exec);
   for(const Vec3& x : p.mesh.points)
     if(!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
       throw std::invalid_argument("Mesh_denoising: a vertex has a NaN or infinite coordinate");
