@@ -157,8 +157,10 @@ inline float squared_length3(const Float4& a) { return a[0] * a[0] + a[1] * a[1]
 // Scheme I with the range term measured on the spot. Four items at a time in SSE registers:
 // their four normals are gathered once, for the exponent and for the sum, the four squared
 // lengths come from one transpose, and the four exponentials from one exp_nonpositive_lanes.
-// The last group of a row is filled up with its last item under a weight of zero, so nothing
-// outside [b, e) is read. The products are added in item order, as one at a time would.
+// The last group of a row is filled up with its last item under a weight of zero (its weights
+// are read past the row, from the next one's, and masked; at the array's end they are read one
+// by one), so no index outside [b, e) is followed and nothing past the arrays is read. The
+// products are added in item order, as one at a time would.
 inline Float4 fused_range_sum(const Float4* normals, const Index* items, const float* w,
                               std::size_t w_size, Index b, Index e, std::size_t i, float scale)
 {
@@ -427,13 +429,13 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
       marked[o + (e - b)] = end_mark;
     }
   });
-  // Writes the neighbours of face i to out (room for all the items of its three rows), in
-  // increasing order, and those after it that share an edge with it to edge_out (the same room),
-  // so that each edge-adjacent pair is counted once; returns
-  // their numbers. A merge of the three sorted rows of the vertices of f_i, in which a face
-  // sharing an edge with f_i appears twice (once per shared vertex) and f_i itself three times.
-  // It has no branches but its loop: each face found is written, then kept or not by how far
-  // the write position moves.
+  // Writes the neighbours of face i to out, in increasing order, and those after it that share
+  // an edge with it to edge_out (so that each edge-adjacent pair is counted once); returns their
+  // numbers. out needs room for the items of the three rows less two, edge_out for all of them.
+  // A merge of the three sorted rows of the vertices of f_i, in which a face sharing an edge
+  // with f_i appears twice (once per shared vertex) and f_i itself three times. It has no
+  // branches but its loop: each face found is written, then kept or not by how far the write
+  // position moves.
   auto neighbors_of = [&](Index i, Index* out, Index* edge_out) {
     const Index* a = marked.data() + marked_offsets[m.faces[i][0]];
     const Index* b = marked.data() + marked_offsets[m.faces[i][1]];

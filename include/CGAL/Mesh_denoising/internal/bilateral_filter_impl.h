@@ -181,8 +181,7 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
   const double inv = 1.0 / (2.0 * sigma_s * sigma_s); // may exceed the float range
   // where it does not, the range term is measured in single precision, fused with the sum
   const bool fused = inv < 1e30;
-  const float scale = fused ? -float(inv) : 0.0f;
-  (void)scale;
+  [[maybe_unused]] const float scale = fused ? -float(inv) : 0.0f;
   auto finish_row = [&](std::size_t i, const Float4& sum) {
     const float l2 = squared_length3(sum);
     if(l2 > 1e-30f && l2 < 1e30f) // the weights are near 1 (row_area_scale): nearly always
@@ -200,8 +199,8 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
       if(recompute_weights && fused)
       {
         for(std::size_t i = begin; i < end; ++i)
-          finish_row(i, fused_range_sum(cur.data(), nb.items.data(), w.data(), w.size(), nb.begin(i),
-                                        nb.end(i), i, scale));
+          finish_row(i, fused_range_sum(cur.data(), nb.items.data(), w.data(), w.size(),
+                                        nb.begin(i), nb.end(i), i, scale));
         return;
       }
 #endif
