@@ -92,22 +92,34 @@ void for_blocks(const Execution& e, std::size_t n, const Body& body, std::size_t
 // 2,500 faults per 10 MB (measured at some 20 ms on the project's machines, as much as a whole
 // normal iteration), with 2 MiB pages a handful. Without Linux, or if the kernel says no, it is a
 // plain resize.
-template <typename T, typename A>
-void resize_large(std::vector<T, A>& v, std::size_t n, const T& value = T())
+// Asks Linux for transparent huge pages over the whole 2 MiB pages inside a fresh buffer of
+// `bytes` bytes at `data`, if it is large enough to hold two of them; nothing elsewhere.
+inline void advise_huge_pages(const void* data, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t huge = std::size_t(2) << 20;
-  if(n * sizeof(T) >= 2 * huge && v.capacity() < n)
+  if(bytes < 2 * huge)
+    return;
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + huge - 1) & ~std::uintptr_t(huge - 1);
+  const std::uintptr_t last = (begin + bytes) & ~std::uintptr_t(huge - 1);
+  if(last > first)
+    ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+template <typename T, typename A>
+void resize_large(std::vector<T, A>& v, std::size_t n, const T& value = T())
+{
+  if(n * sizeof(T) >= (std::size_t(4) << 20) && v.capacity() < n)
   {
     std::vector<T, A>().swap(v);
     v.reserve(n);
-    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(v.data());
-    const std::uintptr_t first = (begin + huge - 1) & ~std::uintptr_t(huge - 1);
-    const std::uintptr_t last = (begin + n * sizeof(T)) & ~std::uintptr_t(huge - 1);
-    if(last > first)
-      ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+    advise_huge_pages(v.data(), n * sizeof(T));
   }
-#endif
   v.assign(n, value);
 }
 
@@ -125,14 +137,7 @@ class Scratch
 public:
   explicit Scratch(std::size_t n) : m_data(new T[n > 0 ? n : 1]), m_size(n)
   {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::size_t huge = std::size_t(2) << 20;
-    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(m_data.get());
-    const std::uintptr_t first = (begin + huge - 1) & ~std::uintptr_t(huge - 1);
-    const std::uintptr_t last = (begin + n * sizeof(T)) & ~std::uintptr_t(huge - 1);
-    if(n * sizeof(T) >= 2 * huge && last > first)
-      ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#endif
+    advise_huge_pages(m_data.get(), n * sizeof(T));
   }
   T* data() { return m_data.get(); }
   const T* data() const { return m_data.get(); }
