@@ -158,9 +158,11 @@ std::vector<T> input_weights(const Normal_field& field, double sigma_s, double s
 // Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j) from the input normals.
 // With fixed weights, `w` holds omega measured on the input normals (input_weights). With
 // `recompute_weights`, `w` holds the spatial parts S_j W_c (spatial_weights) and the range term is
-// measured on the current normals inside each iteration, a piece of rows at a time, so that the
-// weights are never stored (this measured faster than a separate pass over all the weights, and
-// than evaluating the symmetric range term once per pair). The iterations run in single
+// measured on the current normals inside each iteration, fused with each row's sum four
+// neighbours at a time (fused_range_sum; where 1/2 sigma_s^2 leaves the float range, or without
+// SSE2, a piece of rows at a time through for_rows_with_exponentials), so that the weights are
+// never stored (this measured faster than a separate pass over all the weights, and than
+// evaluating the symmetric range term once per pair). The iterations run in single
 // precision, on normals padded to 16 bytes (fewer bytes and instructions per gathered neighbour);
 // the results are normalised again in double precision. A face whose weights sum to zero keeps
 // its normal. Returns false if cancelled.
