@@ -6,7 +6,6 @@
 #ifndef MESH_DENOISING_BENCHMARK_BASELINES_H
 #define MESH_DENOISING_BENCHMARK_BASELINES_H
 
-#include <CGAL/Mesh_denoising/internal/bilateral_filter_impl.h>
 #include <CGAL/Mesh_denoising/internal/setup.h>
 
 #include <CGAL/Polygon_mesh_processing/smooth_shape.h>

@@ -2,7 +2,11 @@
 //   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S (automatic)] [--normal-iterations K]
 //                [--vertex-iterations T] [--lambda L] [--neighborhood vertex|edge]
 //                [--recompute-weights | --fixed-weights] [--prevent-inversions]
-//                [--solver cg|eigen-cg|ldlt] [--repeat N]
+//                [--solver cg|eigen-cg|ldlt] [--repeat N] [--guidance none|patch|oracle]
+//                [--neighborhood vertex|edge|radius] [--radius R] [--interleave 0|1]
+//   Without --guidance, the plain filter with the options given; with --guidance patch, the
+//   guided method's defaults for what is not given; oracle: the clean mesh's normals as the
+//   guidance field (guidance_normal_map), with the guided defaults.
 //   cg: the default (matrix-free); eigen-cg: the same method through the solver traits, on the
 //   assembled matrix with Eigen's ConjugateGradient; ldlt: Eigen's SimplicialLDLT
 // Prints one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
@@ -50,18 +54,24 @@ int main(int argc, char** argv)
   std::string scheme = "local", neighborhood = "vertex", solver = "cg";
   double sigma_s = 0, lambda = MD::internal::default_lambda; // sigma_s 0: automatic
   int K = MD::internal::default_normal_iterations, T = MD::internal::default_vertex_iterations;
-  int repeat = 1;
+  int repeat = 1, interleave = -1; // -1: the default
+  std::string guidance = "none";
+  double radius = 0;
+  bool k_given = false, sigma_given = false, nb_given = false;
   bool recompute = MD::internal::default_recompute_weights, prevent = false;
   for(int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
     if(a == "--scheme") scheme = next();
-    else if(a == "--sigma-s") sigma_s = std::atof(next().c_str());
-    else if(a == "--normal-iterations") K = std::atoi(next().c_str());
+    else if(a == "--sigma-s") { sigma_s = std::atof(next().c_str()); sigma_given = true; }
+    else if(a == "--normal-iterations") { K = std::atoi(next().c_str()); k_given = true; }
+    else if(a == "--guidance") guidance = next();
+    else if(a == "--radius") radius = std::atof(next().c_str());
+    else if(a == "--interleave") interleave = std::atoi(next().c_str());
     else if(a == "--vertex-iterations") T = std::atoi(next().c_str());
     else if(a == "--lambda") lambda = std::atof(next().c_str());
-    else if(a == "--neighborhood") neighborhood = next();
+    else if(a == "--neighborhood") { neighborhood = next(); nb_given = true; }
     else if(a == "--recompute-weights") recompute = true;
     else if(a == "--fixed-weights") recompute = false;
     else if(a == "--prevent-inversions") prevent = true;
@@ -69,17 +79,50 @@ int main(int argc, char** argv)
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
-  if(sigma_s <= 0)
+  const bool guided = guidance != "none";
+  if(!guided && sigma_s <= 0)
     sigma_s = MD::automatic_sigmas(noisy).sigma_s;
-  const auto np = MD::parameters::sigma_s(sigma_s)
+  if(guided && !sigma_given)
+    sigma_s = MD::internal::guided_sigma_s;
+  if(guided && !k_given)
+    K = MD::internal::guided_normal_iterations;
+  if(guided && !nb_given)
+    neighborhood = "radius";
+  if(interleave < 0)
+    interleave = guided && scheme == "local" ? 1 : 0;
+  std::vector<Kernel::Vector_3> oracle;
+  for(auto f : faces(clean))
+  {
+    const auto h = halfedge(f, clean);
+    const auto n = CGAL::normal(clean.point(source(h, clean)), clean.point(target(h, clean)),
+                                clean.point(target(next(h, clean), clean)));
+    oracle.push_back(n / std::sqrt(n.squared_length()));
+  }
+  const auto nb = neighborhood == "edge" ? MD::Face_neighborhood::edge
+                  : neighborhood == "radius" ? MD::Face_neighborhood::radius
+                                             : MD::Face_neighborhood::vertex;
+  const auto base = MD::parameters::sigma_s(sigma_s)
                     .number_of_iterations(K)
                     .number_of_vertex_iterations(T)
                     .lambda(lambda)
                     .recompute_weights(recompute)
                     .prevent_face_inversions(prevent)
-                    .face_neighborhood(neighborhood == "edge" ? MD::Face_neighborhood::edge
-                                                              : MD::Face_neighborhood::vertex)
+                    .face_neighborhood(nb)
+                    .interleave_vertex_updates(interleave == 1)
+                    .guidance(guidance == "patch" ? MD::Guidance::patch : MD::Guidance::none)
                     .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
+  auto denoise = [&](Mesh& m, const auto& np) {
+    auto with_radius = [&](const auto& q) {
+      if(radius > 0)
+        MD::denoise_mesh(m, q.neighborhood_radius(radius));
+      else
+        MD::denoise_mesh(m, q);
+    };
+    if(guidance == "oracle")
+      with_radius(np.guidance_normal_map(CGAL::make_property_map(oracle)));
+    else
+      with_radius(np);
+  };
   std::vector<double> times;
   Mesh m;
   for(int r = 0; r < repeat; ++r)
@@ -87,21 +130,21 @@ int main(int argc, char** argv)
     m = noisy;
     const auto t = std::chrono::steady_clock::now();
     if(solver == "ldlt")
-      MD::denoise_mesh(m, np.sparse_linear_solver(Cholesky()));
+      denoise(m, base.sparse_linear_solver(Cholesky()));
     else if(solver == "eigen-cg")
-      MD::denoise_mesh(m, np.sparse_linear_solver(Assembled_cg()));
+      denoise(m, base.sparse_linear_solver(Assembled_cg()));
     else
-      MD::denoise_mesh(m, np);
+      denoise(m, base);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   }
   std::sort(times.begin(), times.end());
   const double mel = MD::mean_edge_length(clean);
   const MD::Normal_error before = MD::normal_error<Kernel>(noisy, clean);
   const MD::Normal_error after = MD::normal_error<Kernel>(m, clean);
-  std::printf("%s faces=%zu scheme=%s solver=%s sigma_s=%g K=%d T=%d lambda=%g nb=%s recompute=%d prevent=%d: "
+  std::printf("%s faces=%zu scheme=%s solver=%s guidance=%s interleave=%d sigma_s=%g K=%d T=%d lambda=%g nb=%s recompute=%d prevent=%d: "
               "E_v/mel %.4f -> %.4f, MSAE %.5f -> %.5f, angle %.2f -> %.2f deg, flips %zu -> %zu, "
               "time %.3f s\n",
-              argv[1], num_faces(m), scheme.c_str(), solver.c_str(), sigma_s, K, T, lambda,
+              argv[1], num_faces(m), scheme.c_str(), solver.c_str(), guidance.c_str(), interleave, sigma_s, K, T, lambda,
               neighborhood.c_str(), int(recompute), int(prevent), MD::vertex_error<Kernel>(noisy, clean) / mel,
               MD::vertex_error<Kernel>(m, clean) / mel, before.msae, after.msae, before.mean_angle,
               after.mean_angle, before.flipped, after.flipped, times[times.size() / 2]);

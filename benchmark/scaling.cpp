@@ -1,16 +1,17 @@
 // Timing against model size, stage by stage, for one mesh and one scheme per process (so that
 // the peak memory is this run's own):
 //
-//   scaling MESH [--subdivide N] [--scheme local|global] [--repeat R] [--label NAME]
+//   scaling MESH [--subdivide N] [--scheme local|global|guided] [--repeat R] [--label NAME]
 //           [--threads T] [--fixed-weights 0|1]
 //
 // The mesh is Loop-subdivided N times, perturbed with seeded Gaussian noise (0.2 x mean edge
 // length, seed 1), then denoised with the vertex neighbourhood, sigma_s = 0.35, 20 normal
 // iterations with the range weights recomputed each time (local; --fixed-weights 1: measured
-// once) or lambda = 0.01 (global), and 10 vertex iterations, on T threads (default 1; with
+// once) or lambda = 0.01 (global), and 10 vertex iterations; or (guided) with the guided method
+// at its defaults (guidance(Guidance::patch) alone); on T threads (default 1; with
 // CGAL::Parallel_if_available_tag, so T > 1 needs TBB). Prints CSV rows
 //   label,faces,scheme,threads,stage,seconds,rss_after_load_mb,peak_rss_mb
-// (scheme: local, local-fixed or global)
+// (scheme: local, local-fixed, global or guided)
 // with the median over R runs of each stage, then of the whole library call (`denoise_mesh`,
 // stage "library call"), which is what a user's program pays.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -22,6 +23,7 @@
 #include <CGAL/Mesh_denoising/filter_face_normals.h>
 
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/internal/schedule.h>
 
 #if defined(CGAL_LINKED_WITH_TBB)
 #include <tbb/global_control.h>
@@ -123,7 +125,10 @@ int main(int argc, char** argv)
                     .face_neighborhood(MD::Face_neighborhood::vertex)
                     .number_of_vertex_iterations(10)
                     .recompute_weights(!fixed_weights);
-  const MDI::Settings s = MDI::read_settings(np);
+  // the guided method at its defaults
+  const auto guided_np = MD::parameters::guidance(MD::Guidance::patch);
+  const bool guided = scheme == "guided";
+  const MDI::Settings s = guided ? MDI::read_settings(guided_np) : MDI::read_settings(np);
 
   std::map<std::string, std::vector<double>> times;
   std::vector<std::string> order;
@@ -140,16 +145,28 @@ int main(int argc, char** argv)
     Mesh m = mesh;
     MDI::Problem p;
     std::vector<MDI::Vec3> normals;
-    stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, np, true, exec); });
-    if(scheme == "local")
+    if(guided)
+      stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, guided_np, true, exec); });
+    else
+      stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, np, true, exec); });
+    std::vector<MDI::Vec3> x;
+    if(guided)
+    {
+      // the interleaved rounds: filter (with the patch guidance) and vertex update together
+      auto solver = MDI::choose_solver(guided_np);
+      stage("guided rounds", [&] {
+        MDI::denoise(p, s, solver, x, normals, MDI::Progress{}, exec);
+      });
+    }
+    else if(scheme == "local")
     {
       std::vector<MDI::Local_weight> w;
       stage("weights", [&] {
-        w = MDI::local_weights(p.field, p.sigma_s, p.sigma_c, s.recompute_weights, exec);
+        w = MDI::local_weights(p.field, p.sigma_s, p.sigma_c, s.recompute_weights, p.guide(), exec);
       });
       stage("normal filtering", [&] {
         MDI::iterate_local(p.field, w, p.sigma_s, s.normal_iterations, s.recompute_weights,
-                           normals, MDI::Progress{}, exec);
+                           p.guide(), normals, MDI::Progress{}, exec);
       });
     }
     else
@@ -157,7 +174,7 @@ int main(int argc, char** argv)
       // the default solver's path: matrix-free conjugate gradient (internal/global_cg.h)
       MDI::Global_weights g;
       std::unique_ptr<MDI::Global_operator> P;
-      stage("weights", [&] { g = MDI::global_weights(p.field, p.sigma_s, p.sigma_c, exec); });
+      stage("weights", [&] { g = MDI::global_weights(p.field, p.field.normals, p.sigma_s, p.sigma_c, exec); });
       stage("operator", [&] {
         P = std::make_unique<MDI::Global_operator>(p.field.neighbors, g.W, g.has_row, g.A,
                                                    s.lambda, exec);
@@ -166,10 +183,13 @@ int main(int argc, char** argv)
         MDI::solve_global_matrix_free(p.field, g, s.lambda, *P, MDI::Cg_settings{}, normals, exec);
       });
     }
-    std::vector<MDI::Vec3> x = p.mesh.points;
-    stage("vertex update", [&] {
-      MDI::update_vertices(p.mesh, normals, s.vertex_iterations, x, MDI::Progress{}, false, exec);
-    });
+    if(!guided)
+    {
+      x = p.mesh.points;
+      stage("vertex update", [&] {
+        MDI::update_vertices(p.mesh, normals, s.vertex_iterations, x, MDI::Progress{}, false, exec);
+      });
+    }
     stage("write back", [&] { MDI::write_points(m, x, np); });
   }
   std::vector<double> call;
@@ -177,10 +197,15 @@ int main(int argc, char** argv)
   {
     Mesh m = mesh;
     const auto t = Clock::now();
-    if(threads > 1)
-      MD::denoise_mesh<CGAL::Parallel_if_available_tag>(m, np.scheme(scheme == "local" ? MD::Scheme::local : MD::Scheme::global));
+    const auto scheme_np = np.scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
+    if(guided && threads > 1)
+      MD::denoise_mesh<CGAL::Parallel_if_available_tag>(m, guided_np);
+    else if(guided)
+      MD::denoise_mesh<CGAL::Sequential_tag>(m, guided_np);
+    else if(threads > 1)
+      MD::denoise_mesh<CGAL::Parallel_if_available_tag>(m, scheme_np);
     else
-      MD::denoise_mesh<CGAL::Sequential_tag>(m, np.scheme(scheme == "local" ? MD::Scheme::local : MD::Scheme::global));
+      MD::denoise_mesh<CGAL::Sequential_tag>(m, scheme_np);
     call.push_back(std::chrono::duration<double>(Clock::now() - t).count());
   }
   std::sort(call.begin(), call.end());

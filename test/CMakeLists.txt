@@ -20,7 +20,8 @@ add_denoising_test_program(test_denoising)
 add_denoising_cases(test_denoising
   shipped_fandisk_improves public_pairs_improve open_boundary_and_constrained_vertices_stay
   lambda_one_returns_input_normals face_area_map_is_used automatic_sigmas zero_iterations_change_nothing cancel_leaves_mesh_unchanged
-  bad_parameters_are_rejected degenerate_and_small_inputs result_scales_with_the_input extreme_widths inversion_guard noise_is_seeded noise_kinds metrics_on_hand_computed_cases exponential_is_accurate fused_range_sum_matches_double_precision)
+  bad_parameters_are_rejected degenerate_and_small_inputs result_scales_with_the_input extreme_widths inversion_guard noise_is_seeded noise_kinds metrics_on_hand_computed_cases exponential_is_accurate fused_range_sum_matches_double_precision
+  patch_guidance_separates_a_fold guidance_none_is_the_plain_filter radius_neighborhood guided_filter_improves oracle_guidance)
 
 add_denoising_test_program(test_inputs)
 add_denoising_cases(test_inputs
@@ -66,9 +67,9 @@ if(TARGET bilateral_denoise)
     add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   endfunction()
 
-  add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*automatic.*--lambda L.*\\[0.01\\].*--fixed-weights")
+  add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*automatic.*--guidance none.patch.*--lambda L.*\\[0.01\\].*--radius R.*--interleave.*--fixed-weights")
   add_cli_test(local 0 ARGS ${noisy} ${cli_dir}/local.off OUTPUT ${cli_dir}/local.off EXPECT_OUTPUT ON
-               STDOUT "12946 faces.*local \\(Scheme I\\).*sigma_s=[0-9.]+ \\(automatic\\) sigma_c=[0-9.e-]+ \\(automatic\\).*recompute_weights=yes.*normal filter [0-9.]+ s")
+               STDOUT "12946 faces.*local \\(Scheme I\\).*sigma_s=[0-9.]+ \\(automatic\\) sigma_c=[0-9.e-]+ \\(automatic\\).*recompute_weights=yes.*interleave=no.*denoise [0-9.]+ s")
   add_cli_test(fixed_weights 0 ARGS ${noisy} ${cli_dir}/fixed.off --fixed-weights --sigma-s 0.3
                OUTPUT ${cli_dir}/fixed.off EXPECT_OUTPUT ON STDOUT "sigma_s=0.3 sigma_c.*recompute_weights=no")
   add_cli_test(global_obj 0 ARGS ${noisy} ${cli_dir}/global.obj --scheme global --lambda 0.01 --sigma-s 0.35
@@ -76,6 +77,16 @@ if(TARGET bilateral_denoise)
   add_cli_test(edge_recompute_ply 0 ARGS ${noisy} ${cli_dir}/edge.ply --neighborhood edge --recompute-weights
                --normal-iterations 8 --vertex-iterations 5 --sigma-c 0.02
                OUTPUT ${cli_dir}/edge.ply EXPECT_OUTPUT ON STDOUT "sigma_c=0.02 .*neighborhood=edge.*recompute_weights=yes")
+  add_cli_test(guided 0 ARGS ${noisy} ${cli_dir}/guided.off --guidance patch OUTPUT ${cli_dir}/guided.off EXPECT_OUTPUT ON
+               STDOUT "guided by patches.*guidance=patch sigma_s=0.35 \\(guided default\\).*neighborhood=radius radius=[0-9.e-]+ \\(automatic\\) normal_iterations=20 .*interleave=yes vertex_iterations=10")
+  add_cli_test(guided_global 0 ARGS ${noisy} ${cli_dir}/guided_global.off --guidance patch --scheme global --radius 0.01
+               OUTPUT ${cli_dir}/guided_global.off EXPECT_OUTPUT ON STDOUT "neighborhood=radius radius=0.01 lambda=0.01 interleave=no")
+  add_cli_test(interleaved_plain 0 ARGS ${noisy} ${cli_dir}/interleaved.off --interleave --neighborhood edge --normal-iterations 3
+               OUTPUT ${cli_dir}/interleaved.off EXPECT_OUTPUT ON STDOUT "guidance=none.*neighborhood=edge normal_iterations=3.*interleave=yes")
+  add_cli_test(bad_guidance 2 ARGS ${noisy} ${cli_dir}/x.off --guidance cad STDERR "--guidance expects none or patch")
+  add_cli_test(bad_radius 2 ARGS ${noisy} ${cli_dir}/x.off --neighborhood radius --radius -1 STDERR "--radius must be positive")
+  add_cli_test(radius_without_radius_neighborhood 2 ARGS ${noisy} ${cli_dir}/x.off --radius 0.1
+               STDERR "--radius needs --neighborhood radius")
   add_cli_test(threads 0 ARGS ${noisy} ${cli_dir}/threads.off --threads 1 OUTPUT ${cli_dir}/threads.off EXPECT_OUTPUT ON)
   add_cli_test(bad_threads 2 ARGS ${noisy} ${cli_dir}/x.off --threads 0 STDERR "--threads expects a number from 1")
   add_cli_test(stl 0 ARGS ${noisy} ${cli_dir}/out.stl OUTPUT ${cli_dir}/out.stl EXPECT_OUTPUT ON)

@@ -159,11 +159,12 @@ TEST_CASE(open_boundary_and_constrained_vertices_stay)
     if(!CGAL::is_border(v, m) && (k++ % 10 == 0))
       constrained[v] = true;
 
+  for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
   for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
   {
     Mesh r = m;
     auto c = r.property_map<Mesh::Vertex_index, bool>("v:c").first;
-    CHECK(MD::denoise_mesh(r, params::vertex_is_constrained_map(c).scheme(scheme)));
+    CHECK(MD::denoise_mesh(r, params::vertex_is_constrained_map(c).scheme(scheme).guidance(guidance)));
     std::size_t moved_fixed = 0, moved_free = 0;
     for(auto v : vertices(r))
     {
@@ -285,6 +286,7 @@ TEST_CASE(zero_iterations_change_nothing)
 TEST_CASE(cancel_leaves_mesh_unchanged)
 {
   const Mesh m = load(shipped + "/fandisk_noisy.off");
+  for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
   for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
   {
     for(double stop_at : {0.0, 0.6})
@@ -299,7 +301,7 @@ TEST_CASE(cancel_leaves_mesh_unchanged)
         last = progress;
         return progress < stop_at; // cancels at the first call at or past stop_at
       };
-      CHECK(!MD::denoise_mesh(r, params::callback(cb).scheme(scheme)));
+      CHECK(!MD::denoise_mesh(r, params::callback(cb).scheme(scheme).guidance(guidance)));
       CHECK(calls > 0);
       CHECK(monotone);
       bool same = true;
@@ -310,7 +312,7 @@ TEST_CASE(cancel_leaves_mesh_unchanged)
     // a callback that never cancels reaches 1
     Mesh r = m;
     double last = 0;
-    CHECK(MD::denoise_mesh(r, params::scheme(scheme).callback([&](double p) { last = p; return true; })));
+    CHECK(MD::denoise_mesh(r, params::scheme(scheme).guidance(guidance).callback([&](double p) { last = p; return true; })));
     CHECK(last == 1.0);
   }
   return 0;
@@ -333,6 +335,29 @@ TEST_CASE(bad_parameters_are_rejected)
   CHECK_THROWS(MD::filter_face_normals_local(m, normals, params::sigma_s(-0.1)), std::invalid_argument);
   CHECK_THROWS(MD::update_vertex_positions(m, normals, params::number_of_vertex_iterations(-1)),
                std::invalid_argument);
+  // the guided filter's parameters
+  CHECK_THROWS(MD::denoise_mesh(m, params::face_neighborhood(MD::Face_neighborhood::radius).neighborhood_radius(0.0)),
+               std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::guidance(MD::Guidance::patch).neighborhood_radius(-1.0)),
+               std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::guidance(MD::Guidance::patch).neighborhood_radius(std::nan(""))),
+               std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::guidance(MD::Guidance::patch)
+                                     .neighborhood_radius(std::numeric_limits<double>::infinity())),
+               std::invalid_argument);
+  CHECK_THROWS(MD::denoise_mesh(m, params::neighborhood_radius(0.01)), std::invalid_argument); // not a radius neighbourhood
+  {
+    auto g = m.add_property_map<Mesh::Face_index, Vector>("f:guide", Vector(0, 0, 1)).first;
+    CHECK_THROWS(MD::denoise_mesh(m, params::guidance_normal_map(g).guidance(MD::Guidance::patch)),
+                 std::invalid_argument); // two guidances
+    g[*std::next(faces(m).begin(), 7)] = Vector(0, 0, 0);
+    CHECK_THROWS(MD::denoise_mesh(m, params::guidance_normal_map(g)), std::invalid_argument);
+    CHECK_THROWS(MD::filter_face_normals_local(m, normals, params::guidance_normal_map(g)), std::invalid_argument);
+    g[*std::next(faces(m).begin(), 7)] = Vector(std::nan(""), 0, 1);
+    CHECK_THROWS(MD::denoise_mesh(m, params::guidance_normal_map(g)), std::invalid_argument);
+    CHECK_THROWS(MD::filter_face_normals_global(m, normals, params::guidance_normal_map(g)), std::invalid_argument);
+    m.remove_property_map(g);
+  }
   bool same = true;
   for(auto v : vertices(m))
     same = same && (m.point(v) == before.point(v));
@@ -397,16 +422,17 @@ TEST_CASE(result_scales_with_the_input)
 {
   // denoising commutes with scaling: the automatic widths follow the scale
   const Mesh m = load(shipped + "/fandisk_noisy.off");
+  for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
   for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
   {
     Mesh unit = m;
-    CHECK(MD::denoise_mesh(unit, params::scheme(scheme)));
+    CHECK(MD::denoise_mesh(unit, params::scheme(scheme).guidance(guidance)));
     for(double scale : {1e-8, 1e8})
     {
       Mesh scaled = m;
       for(auto v : vertices(scaled))
         scaled.point(v) = Point(scale * m.point(v).x(), scale * m.point(v).y(), scale * m.point(v).z());
-      CHECK(MD::denoise_mesh(scaled, params::scheme(scheme)));
+      CHECK(MD::denoise_mesh(scaled, params::scheme(scheme).guidance(guidance)));
       double worst = 0, extent = 0;
       for(auto v : vertices(scaled))
       {
@@ -415,7 +441,8 @@ TEST_CASE(result_scales_with_the_input)
         worst = std::max(worst, std::sqrt(CGAL::squared_distance(q, unit.point(v))));
         extent = std::max(extent, std::sqrt(CGAL::squared_distance(unit.point(v), Point(0, 0, 0))));
       }
-      std::cout << "  scale " << scale << ": max deviation / extent " << worst / extent << std::endl;
+      std::cout << "  guidance " << int(guidance) << ", scheme " << int(scheme) << ", scale " << scale
+                << ": max deviation / extent " << worst / extent << std::endl;
       CHECK(worst / extent < 1e-6);
     }
   }
@@ -712,7 +739,7 @@ TEST_CASE(fused_range_sum_matches_double_precision)
     for(std::size_t r = 0; r < nb.rows(); ++r)
     {
       const std::size_t i = row_of[r];
-      const MDI::Float4 got = MDI::fused_range_sum(normals.data(), nb.items.data(), w.data(),
+      const MDI::Float4 got = MDI::fused_range_sum(nullptr, normals.data(), nb.items.data(), w.data(),
                                                    w.size(), nb.begin(r), nb.end(r), i, scale);
       double want[3] = {0, 0, 0}, size = 0, floor = 0;
       for(MDI::Index k = nb.begin(r); k < nb.end(r); ++k)
@@ -740,6 +767,222 @@ TEST_CASE(fused_range_sum_matches_double_precision)
 #else
   std::cout << "no fused range sum in this build (no SSE2): nothing to compare" << std::endl;
 #endif
+  return 0;
+}
+
+// Guided filtering (Zhang et al. 2015). A fold of two noisy planes at a right angle: away from the
+// crease, the patch guidance of every face is its own side's normal, where its noisy normal is
+// not; near the crease, it is on its own side.
+TEST_CASE(patch_guidance_separates_a_fold)
+{
+  Mesh m;
+  CGAL::make_grid(40, 40, m, true);
+  const double mel0 = MD::mean_edge_length(m);
+  double lo = 1e300, hi = -1e300;
+  for(auto v : vertices(m))
+  {
+    lo = std::min(lo, m.point(v).x());
+    hi = std::max(hi, m.point(v).x());
+  }
+  const double crease = 0.5 * (lo + hi) + 0.25 * mel0; // between two columns of vertices
+  for(auto v : vertices(m))
+  {
+    const Point& p = m.point(v);
+    m.point(v) = Point(p.x(), p.y(), std::abs(p.x() - crease));
+  }
+  MD::add_gaussian_noise(m, 0.05, 3);
+  const double mel = MD::mean_edge_length(m);
+  const Vector left(1, 0, 1), right(-1, 0, 1); // the planes' normals, up to orientation
+  const auto settings = params::guidance(MD::Guidance::patch);
+  const MD::internal::Settings s = MD::internal::read_settings(settings);
+  const MD::internal::Problem p = MD::internal::read_problem(m, s, settings, true);
+  const std::vector<MD::internal::Vec3> g =
+    MD::internal::guidance_vectors(p.guide(), p.field.normals, p.field.areas, {});
+  const auto fim = get(CGAL::face_index, m);
+  auto angle = [](const MD::internal::Vec3& a, Vector b) {
+    b = b / std::sqrt(b.squared_length());
+    const double c = std::abs(a.x * b.x() + a.y * b.y() + a.z * b.z()); // either orientation
+    return std::acos(std::min(1.0, c)) * 180 / 3.14159265358979323846;
+  };
+  double worst_away = 0, worst_noisy = 0;
+  std::size_t near = 0, near_right_side = 0;
+  for(auto f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    const Point c = CGAL::centroid(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
+    const double d = c.x() - crease;
+    const Vector own = d < 0 ? left : right, other = d < 0 ? right : left;
+    const MD::internal::Vec3& gf = g[get(fim, f)];
+    if(std::abs(d) > 2.5 * mel)
+    {
+      worst_away = std::max(worst_away, angle(gf, own));
+      worst_noisy = std::max(worst_noisy, angle(p.field.normals[get(fim, f)], own));
+    }
+    else if(std::abs(d) > 0.5 * mel)
+    {
+      ++near;
+      near_right_side += angle(gf, own) < angle(gf, other) ? 1 : 0;
+    }
+  }
+  std::cout << "  away from the crease: largest angle to the own side's normal, guidance " << worst_away
+            << " deg, noisy normals " << worst_noisy << " deg; near it, on the own side: "
+            << near_right_side << " of " << near << std::endl;
+  CHECK(worst_away < 5.0);
+  CHECK(worst_noisy > 3 * worst_away);
+  CHECK(near > 0 && near_right_side == near);
+  return 0;
+}
+
+// guidance(none) is the plain filter to the last bit, through denoise_mesh and through the two
+// separate public functions, and so is a plain interleaved run of one round.
+TEST_CASE(guidance_none_is_the_plain_filter)
+{
+  const Mesh m = load(shipped + "/fandisk_noisy.off");
+  auto same = [](const Mesh& a, const Mesh& b) {
+    for(auto v : vertices(a))
+      if(a.point(v) != b.point(v))
+        return false;
+    return true;
+  };
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+    for(bool recompute : {true, false})
+    {
+      const auto np = params::scheme(scheme).recompute_weights(recompute);
+      Mesh a = m, b = m, c = m, d = m;
+      CHECK(MD::denoise_mesh(a, np));
+      CHECK(MD::denoise_mesh(b, np.guidance(MD::Guidance::none).interleave_vertex_updates(false)));
+      auto normals = c.add_property_map<Mesh::Face_index, Vector>("f:n").first;
+      if(scheme == MD::Scheme::local)
+        CHECK(MD::filter_face_normals_local(c, normals, np));
+      else
+        CHECK(MD::filter_face_normals_global(c, normals, np));
+      CHECK(MD::update_vertex_positions(c, normals, np));
+      CHECK(MD::denoise_mesh(d, np.number_of_iterations(1)));
+      Mesh e = m;
+      CHECK(MD::denoise_mesh(e, np.number_of_iterations(1).interleave_vertex_updates(true)));
+      CHECK(same(a, b));
+      CHECK(same(a, c));
+      CHECK(scheme == MD::Scheme::global || !same(a, d)); // K was read
+      // one round: the same steps; the whole weights are measured at once where they are
+      // recomputed, so only the fixed-weight and global runs are the same to the bit
+      if(!recompute || scheme == MD::Scheme::global)
+        CHECK(same(d, e));
+    }
+  return 0;
+}
+
+// The radius neighbourhood against a plain breadth-first search over shared vertices; the
+// symmetric form of the global scheme.
+TEST_CASE(radius_neighborhood)
+{
+  const Mesh m = load(shipped + "/fandisk_noisy.off");
+  const auto np = params::face_neighborhood(MD::Face_neighborhood::radius);
+  const MD::internal::Settings s = MD::internal::read_settings(np);
+  const MD::internal::Problem p = MD::internal::read_problem(m, s, np, true);
+  const MD::internal::Flat_mesh& fm = p.mesh;
+  const MD::internal::Csr& nb = p.field.neighbors;
+  const MD::Automatic_sigmas a = MD::automatic_sigmas(m);
+  CHECK(std::abs(p.radius - 2 * a.sigma_c) < 1e-15 * a.sigma_c);
+  const MD::internal::Csr vertex_nb = MD::internal::face_neighbors(fm, true);
+  std::size_t wrong = 0, total = 0;
+  for(std::size_t i = 0; i < fm.number_of_faces(); ++i)
+  {
+    std::vector<MD::internal::Index> found{MD::internal::Index(i)}, queue{MD::internal::Index(i)};
+    while(!queue.empty())
+    {
+      const auto f = queue.back();
+      queue.pop_back();
+      for(auto k = vertex_nb.begin(f); k < vertex_nb.end(f); ++k)
+      {
+        const auto j = vertex_nb.items[k];
+        if(std::find(found.begin(), found.end(), j) == found.end() &&
+           squared_length(p.field.centroids[j] - p.field.centroids[i]) <= p.radius * p.radius)
+        {
+          found.push_back(j);
+          queue.push_back(j);
+        }
+      }
+    }
+    std::sort(found.begin(), found.end());
+    const std::vector<MD::internal::Index> row(nb.items.begin() + nb.begin(i), nb.items.begin() + nb.end(i));
+    wrong += row == found ? 0 : 1;
+    total += row.size();
+  }
+  std::cout << "  radius " << p.radius << ": " << double(total) / double(fm.number_of_faces())
+            << " faces per neighbourhood, " << wrong << " rows differ from the search" << std::endl;
+  CHECK(wrong == 0);
+  CHECK(total > 5 * fm.number_of_faces());
+
+  const MD::internal::Csr sym = MD::internal::radius_neighbors(fm, p.field.centroids, p.radius, false, true);
+  bool symmetric = true, no_self = true;
+  for(std::size_t i = 0; i < sym.rows(); ++i)
+    for(auto k = sym.begin(i); k < sym.end(i); ++k)
+    {
+      const auto j = sym.items[k];
+      no_self = no_self && j != i;
+      symmetric = symmetric && std::binary_search(sym.items.begin() + sym.begin(j), sym.items.begin() + sym.end(j),
+                                                  MD::internal::Index(i));
+    }
+  CHECK(symmetric);
+  CHECK(no_self);
+  return 0;
+}
+
+// The guided method at its defaults improves the shipped fandisk, in both schemes, with unit
+// normals and no NaN.
+TEST_CASE(guided_filter_improves)
+{
+  const Mesh truth = load(shipped + "/fandisk.off");
+  const Mesh noisy = load(shipped + "/fandisk_noisy.off");
+  const auto guided = params::guidance(MD::Guidance::patch);
+  check_improves("fandisk_noisy guided", noisy, truth, guided, MD::Scheme::local, 0.3, 0.3);
+  check_improves("fandisk_noisy guided", noisy, truth, guided, MD::Scheme::global, 0.4, 0.4);
+  check_improves("fandisk_noisy guided, vertex", noisy, truth,
+                 guided.face_neighborhood(MD::Face_neighborhood::vertex), MD::Scheme::local, 0.4, 0.4);
+  check_improves("fandisk_noisy guided, not interleaved, K=10", noisy, truth,
+                 guided.interleave_vertex_updates(false).number_of_iterations(10), MD::Scheme::local, 0.4, 0.4);
+  check_improves("fandisk_noisy guided, fixed weights", noisy, truth,
+                 guided.recompute_weights(false), MD::Scheme::local, 0.4, 0.4);
+  check_improves("fandisk_noisy plain, interleaved", noisy, truth,
+                 params::interleave_vertex_updates(true).number_of_iterations(3), MD::Scheme::local, 0.4, 0.4);
+  return 0;
+}
+
+// Joint filtering: with the ground truth's normals as the guidance (an oracle), the guided
+// method's settings give a far smaller error than the same settings without guidance, and
+// patch guidance comes in between.
+TEST_CASE(oracle_guidance)
+{
+  if(!have_shared_data())
+    return test::skipped;
+  for(const char* name : {"fandisk_gd-0.7", "fandisk_gd-0.3"})
+  {
+    const Mesh truth = load(shared + "/clean/fandisk.obj");
+    const Mesh noisy = load(shared + "/noisy/" + std::string(name) + ".obj");
+    std::vector<Vector> gt;
+    for(auto f : faces(truth))
+    {
+      const auto h = halfedge(f, truth);
+      gt.push_back(CGAL::unit_normal(truth.point(source(h, truth)), truth.point(target(h, truth)),
+                                     truth.point(target(next(h, truth), truth))));
+    }
+    const auto same_settings = params::sigma_s(MD::internal::guided_sigma_s)
+                                 .number_of_iterations(MD::internal::guided_normal_iterations)
+                                 .face_neighborhood(MD::Face_neighborhood::radius)
+                                 .interleave_vertex_updates(true);
+    Mesh with_oracle = noisy, without = noisy, patch = noisy;
+    CHECK(MD::denoise_mesh(with_oracle, params::guidance_normal_map(CGAL::make_property_map(gt))));
+    CHECK(MD::denoise_mesh(without, same_settings));
+    CHECK(MD::denoise_mesh(patch, params::guidance(MD::Guidance::patch)));
+    const double mel = MD::mean_edge_length(truth);
+    const double e_oracle = MD::vertex_error<Kernel>(with_oracle, truth) / mel,
+                 e_none = MD::vertex_error<Kernel>(without, truth) / mel,
+                 e_patch = MD::vertex_error<Kernel>(patch, truth) / mel;
+    std::cout << "  " << name << ": E_v/mel oracle guidance " << e_oracle << ", patch guidance "
+              << e_patch << ", no guidance " << e_none << std::endl;
+    CHECK(e_oracle <= (std::string(name) == "fandisk_gd-0.7" ? 0.6 : 0.9) * e_none);
+    CHECK(e_oracle < e_patch && e_patch < e_none);
+  }
   return 0;
 }
 

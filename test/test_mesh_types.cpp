@@ -162,6 +162,8 @@ TEST_CASE(mesh_types_agree)
   check_all_mesh_types_agree("local, edge, recomputed",
                              params::face_neighborhood(MD::Face_neighborhood::edge).recompute_weights(true));
   check_all_mesh_types_agree("global", params::scheme(MD::Scheme::global).lambda(0.01));
+  check_all_mesh_types_agree("guided", params::guidance(MD::Guidance::patch).number_of_iterations(6));
+  check_all_mesh_types_agree("guided global", params::guidance(MD::Guidance::patch).scheme(MD::Scheme::global));
   return 0;
 }
 
@@ -183,10 +185,12 @@ TEST_CASE(parallel_matches_sequential)
       shifted.point(v) = shifted.point(v) + Vector(3, 0, 0);
     input.join(shifted);
   }
+  for(const MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
   for(const MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
     for(const bool recompute : {true, false})
     {
-      const auto np = params::scheme(scheme).recompute_weights(recompute).number_of_iterations(8);
+      const auto np = params::scheme(scheme).recompute_weights(recompute).number_of_iterations(8)
+                        .guidance(guidance);
       Surface_mesh sequential = input;
       MD::denoise_mesh<CGAL::Sequential_tag>(sequential, np);
       for(int threads : {1, 2})
@@ -200,7 +204,7 @@ TEST_CASE(parallel_matches_sequential)
         for(auto v : vertices(input))
           different += parallel.point(v) == sequential.point(v) ? 0 : 1;
         if(different > 0)
-          std::cerr << "scheme " << int(scheme) << ", recompute " << recompute << ", " << threads
+          std::cerr << "guidance " << int(guidance) << ", scheme " << int(scheme) << ", recompute " << recompute << ", " << threads
                     << " threads: " << different << " vertices differ" << std::endl;
         CHECK(different == 0);
       }
@@ -247,6 +251,14 @@ TEST_CASE(solvers_agree)
     CHECK(d_default < 1e-4);
     CHECK(d_tight < 1e-8);
     CHECK(d_cgal < 1e-8);
+  }
+  // the guided global scheme: a radius neighbourhood made symmetric, assembled or matrix-free
+  {
+    const auto np = params::guidance(MD::Guidance::patch).scheme(MD::Scheme::global);
+    const double d = max_difference(run<Surface_mesh>(np.sparse_linear_solver(Cholesky())),
+                                    run<Surface_mesh>(np.sparse_linear_solver(MD::Eigen_conjugate_gradient_traits(1e-12))));
+    std::cout << "  guided: |LDLT - CG(1e-12)| " << d << std::endl;
+    CHECK(d < 1e-8);
   }
   return 0;
 }

@@ -14,6 +14,7 @@
 #endif
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -38,11 +39,14 @@ struct Options
 {
   std::string input, output;
   MD::Scheme scheme = MD::Scheme::local;
-  std::optional<double> sigma_s, sigma_c;
-  long normal_iterations = MD::internal::default_normal_iterations;
+  MD::Guidance guidance = MD::Guidance::none;
+  // unset: the default of the method (plain or guided), or automatic
+  std::optional<double> sigma_s, sigma_c, radius;
+  std::optional<long> normal_iterations;
   long vertex_iterations = MD::internal::default_vertex_iterations;
   double lambda = MD::internal::default_lambda;
-  MD::Face_neighborhood neighborhood = MD::internal::default_neighborhood;
+  std::optional<MD::Face_neighborhood> neighborhood;
+  std::optional<bool> interleave;
   bool recompute_weights = MD::internal::default_recompute_weights;
   long threads = 0; // 0: all the machine's
 };
@@ -59,15 +63,29 @@ void print_help(std::ostream& os)
         "\nOptions (default in brackets):\n"
         "  --scheme local|global     normal filter: iterative (Scheme I) or one global solve\n"
         "                            (Scheme II) [local]\n"
-        "  --sigma-s S               range width on normal differences, > 0\n"
+        "  --sigma-s S               range width on normal (or guidance) differences, > 0\n"
         "                            [automatic: 0.8 x mean normal difference of edge-adjacent\n"
-        "                            faces + 0.1, clamped to [0.2, 0.6]]\n"
+        "                            faces + 0.1, clamped to [0.2, 0.6]; guided "
+     << MD::internal::guided_sigma_s << "]\n"
         "  --sigma-c C               spatial width, in mesh units, > 0\n"
         "                            [automatic: mean centroid distance of edge-adjacent faces]\n"
-        "  --normal-iterations K     normal iterations of the local scheme [" << d.normal_iterations << "]\n"
-        "  --vertex-iterations T     vertex update iterations [" << d.vertex_iterations << "]\n"
+        "  --guidance none|patch     range term on the normals (the bilateral filter of\n"
+        "                            Zheng et al.) or on a patch guidance (guided filtering,\n"
+        "                            Zhang et al. 2015; best on CAD models with strong noise).\n"
+        "                            'patch' alone runs the guided method with its defaults,\n"
+        "                            given as 'guided' below [none]\n"
+        "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
+        "                            [" << MD::internal::default_normal_iterations << "; guided "
+     << MD::internal::guided_normal_iterations << "]\n"
+        "  --vertex-iterations T     vertex update iterations (per round, interleaved) [" << d.vertex_iterations << "]\n"
         "  --lambda L                data weight of the global scheme, in (0, 1] [" << d.lambda << "]\n"
-        "  --neighborhood vertex|edge  faces sharing a vertex or an edge [vertex]\n"
+        "  --neighborhood vertex|edge|radius  faces sharing a vertex, an edge, or within a radius\n"
+        "                            [vertex; guided radius]\n"
+        "  --radius R                radius of --neighborhood radius, in mesh units, > 0\n"
+        "                            [" << MD::internal::guided_radius_factor << " x the mean centroid distance of edge-adjacent faces]\n"
+        "  --interleave              each normal iteration followed by the vertex update, on the\n"
+        "                            moved mesh [off; guided, local scheme: on]\n"
+        "  --no-interleave           the normal filter, then the vertex update\n"
         "  --recompute-weights       recompute the range weights every iteration [on]\n"
         "  --fixed-weights           measure the range weights once, on the input (the paper)\n"
         "  --threads N               threads to use, >= 1 [all; the result is the same for any N]\n"
@@ -99,15 +117,43 @@ long parse_long(const std::string& flag, const std::string& s)
   return v;
 }
 
-auto parameters_of(const Options& o, double sigma_s, double sigma_c)
+// The settings the options and the method's defaults give; the widths and the radius, where the
+// user gives none, are measured on the mesh.
+struct Resolved
 {
-  return MD::parameters::sigma_s(sigma_s)
+  MD::Face_neighborhood neighborhood;
+  long normal_iterations;
+  bool interleave;
+};
+
+Resolved resolve(const Options& o)
+{
+  // the library's own defaults for the method chosen
+  const MD::internal::Settings d =
+    MD::internal::read_settings(MD::parameters::guidance(o.guidance).scheme(o.scheme));
+  return {o.neighborhood.value_or(d.neighborhood),
+          o.normal_iterations.value_or(long(d.normal_iterations)),
+          o.interleave.value_or(d.interleave)};
+}
+
+auto parameters_of(const Options& o, const Resolved& r, double sigma_s, double sigma_c)
+{
+  return MD::parameters::guidance(o.guidance)
+    .scheme(o.scheme)
+    .sigma_s(sigma_s)
     .sigma_c(sigma_c)
-    .face_neighborhood(o.neighborhood)
-    .number_of_iterations(o.normal_iterations)
+    .face_neighborhood(r.neighborhood)
+    .number_of_iterations(r.normal_iterations)
     .number_of_vertex_iterations(o.vertex_iterations)
     .recompute_weights(o.recompute_weights)
+    .interleave_vertex_updates(r.interleave)
     .lambda(o.lambda);
+}
+
+const char* name_of(MD::Face_neighborhood n)
+{
+  return n == MD::Face_neighborhood::vertex ? "vertex"
+         : n == MD::Face_neighborhood::edge ? "edge" : "radius";
 }
 
 // Returns nullopt when --help was asked for.
@@ -142,8 +188,19 @@ std::optional<Options> parse(int argc, char** argv)
       const std::string v = value();
       if(v == "vertex") o.neighborhood = MD::Face_neighborhood::vertex;
       else if(v == "edge") o.neighborhood = MD::Face_neighborhood::edge;
-      else throw Usage_error("--neighborhood expects vertex or edge, got '" + v + "'");
+      else if(v == "radius") o.neighborhood = MD::Face_neighborhood::radius;
+      else throw Usage_error("--neighborhood expects vertex, edge or radius, got '" + v + "'");
     }
+    else if(a == "--guidance")
+    {
+      const std::string v = value();
+      if(v == "none") o.guidance = MD::Guidance::none;
+      else if(v == "patch") o.guidance = MD::Guidance::patch;
+      else throw Usage_error("--guidance expects none or patch, got '" + v + "'");
+    }
+    else if(a == "--radius") o.radius = parse_double(a, value());
+    else if(a == "--interleave") o.interleave = true;
+    else if(a == "--no-interleave") o.interleave = false;
     else if(a == "--recompute-weights") o.recompute_weights = true;
     else if(a == "--fixed-weights") o.recompute_weights = false;
     else if(a == "--threads")
@@ -164,7 +221,12 @@ std::optional<Options> parse(int argc, char** argv)
   o.output = positional[1];
   try
   {
-    MD::internal::read_settings(parameters_of(o, o.sigma_s.value_or(1.0), o.sigma_c.value_or(1.0)));
+    const Resolved r = resolve(o);
+    MD::internal::read_settings(parameters_of(o, r, o.sigma_s.value_or(1.0), o.sigma_c.value_or(1.0)));
+    if(o.radius && (!(*o.radius > 0) || !std::isfinite(*o.radius)))
+      throw Usage_error("--radius must be positive and finite (got " + std::to_string(*o.radius) + ")");
+    if(o.radius && r.neighborhood != MD::Face_neighborhood::radius)
+      throw Usage_error("--radius needs --neighborhood radius (or --guidance patch)");
   }
   catch(const std::invalid_argument& e)
   {
@@ -225,39 +287,42 @@ int run(const Options& o)
               << " triangles\n";
 
   t = Clock::now();
+  const Resolved r = resolve(o);
+  const bool guided = o.guidance != MD::Guidance::none;
   const MD::Automatic_sigmas automatic = MD::automatic_sigmas<Concurrency>(mesh);
-  const double sigma_s = o.sigma_s ? *o.sigma_s : automatic.sigma_s;
+  const double sigma_s =
+    o.sigma_s ? *o.sigma_s : (guided ? MD::internal::guided_sigma_s : automatic.sigma_s);
   const double sigma_c = o.sigma_c ? *o.sigma_c : automatic.sigma_c;
+  const bool radius = r.neighborhood == MD::Face_neighborhood::radius;
+  const double radius_used =
+    o.radius ? *o.radius : MD::internal::guided_radius_factor * automatic.sigma_c;
   const double t_sigma = seconds_since(t);
   const bool local = o.scheme == MD::Scheme::local;
   std::cout << std::defaultfloat << std::setprecision(6)
-            << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)") << "\n"
-            << "parameters sigma_s=" << sigma_s << (o.sigma_s ? "" : " (automatic)")
-            << " sigma_c=" << sigma_c
-            << (o.sigma_c ? "" : " (automatic)")
-            << " neighborhood=" << (o.neighborhood == MD::Face_neighborhood::vertex ? "vertex" : "edge");
+            << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)")
+            << (guided ? ", guided by patches" : "") << "\n"
+            << "parameters guidance=" << (guided ? "patch" : "none")
+            << " sigma_s=" << sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))
+            << " sigma_c=" << sigma_c << (o.sigma_c ? "" : " (automatic)")
+            << " neighborhood=" << name_of(r.neighborhood);
+  if(radius)
+    std::cout << " radius=" << radius_used << (o.radius ? "" : " (automatic)");
   if(local)
-    std::cout << " normal_iterations=" << o.normal_iterations
+    std::cout << " normal_iterations=" << r.normal_iterations
               << " recompute_weights=" << (o.recompute_weights ? "yes" : "no");
   else
     std::cout << " lambda=" << o.lambda;
-  std::cout << " vertex_iterations=" << o.vertex_iterations << "\n";
+  std::cout << " interleave=" << (r.interleave ? "yes" : "no")
+            << " vertex_iterations=" << o.vertex_iterations << "\n";
 
   // no two faces share an edge: the spatial term is irrelevant, any width will do
-  const auto common = parameters_of(o, sigma_s, sigma_c > 0 ? sigma_c : 1.0);
-
-  auto normals = mesh.add_property_map<Mesh::Face_index, Kernel::Vector_3>("f:filtered_normal").first;
+  const auto common = parameters_of(o, r, sigma_s, sigma_c > 0 ? sigma_c : 1.0);
   t = Clock::now();
-  if(local)
-    MD::filter_face_normals_local<Concurrency>(mesh, normals, common);
+  if(radius && radius_used > 0)
+    MD::denoise_mesh<Concurrency>(mesh, common.neighborhood_radius(radius_used));
   else
-    MD::filter_face_normals_global<Concurrency>(mesh, normals, common);
-  const double t_normals = seconds_since(t);
-
-  t = Clock::now();
-  MD::update_vertex_positions<Concurrency>(mesh, normals, common);
-  const double t_vertices = seconds_since(t);
-  mesh.remove_property_map(normals);
+    MD::denoise_mesh<Concurrency>(mesh, common);
+  const double t_denoise = seconds_since(t);
 
   // Write next to the output and rename, so that a failed write leaves no partial file.
   t = Clock::now();
@@ -280,9 +345,8 @@ int run(const Options& o)
   const double t_write = seconds_since(t);
 
   std::cout << std::fixed << std::setprecision(3)
-            << "time       read " << t_read << " s, automatic sigmas " << t_sigma << " s, normal filter "
-            << t_normals << " s, vertex update " << t_vertices << " s, write " << t_write
-            << " s\n"
+            << "time       read " << t_read << " s, automatic sigmas " << t_sigma << " s, denoise "
+            << t_denoise << " s, write " << t_write << " s\n"
             << "output     " << o.output << "\n";
   return 0;
 }

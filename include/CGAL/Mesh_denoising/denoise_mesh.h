@@ -6,6 +6,7 @@
 
 #include <CGAL/Mesh_denoising/filter_face_normals.h>
 #include <CGAL/Mesh_denoising/update_vertex_positions.h>
+#include <CGAL/Mesh_denoising/internal/schedule.h>
 
 namespace CGAL {
 namespace Mesh_denoising {
@@ -55,30 +56,11 @@ bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::defa
 
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
   const internal::Settings s = internal::read_settings(np);
-  const internal::Problem p = internal::read_problem(tm, s, np, true, exec);
-  const double normal_share = s.scheme == Scheme::local ? 0.5 : 0.0;
-
-  std::vector<internal::Vec3> normals;
-  if(s.scheme == Scheme::local)
-  {
-    if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
-                                       s.recompute_weights, normals,
-                                       internal::Progress{&p.callback, 0.0, normal_share}, exec))
-      return false;
-  }
-  else
-  {
-    auto solver = internal::choose_solver(np);
-    internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, solver, normals,
-                                    exec);
-  }
-
-  std::vector<internal::Vec3> x = p.mesh.points;
-  if(!internal::update_vertices(p.mesh, normals, s.vertex_iterations, x,
-                                internal::Progress{&p.callback, normal_share, 1.0 - normal_share},
-                                s.prevent_face_inversions, exec))
+  internal::Problem p = internal::read_problem(tm, s, np, true, exec);
+  auto solver = internal::choose_solver(np);
+  std::vector<internal::Vec3> x, normals;
+  if(!internal::denoise(p, s, solver, x, normals, internal::Progress{&p.callback}, exec))
     return false;
-
   internal::write_points(tm, x, np);
   if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::face_normal_t>::value)
     internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,

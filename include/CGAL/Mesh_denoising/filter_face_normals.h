@@ -183,7 +183,7 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
   std::vector<internal::Vec3> normals;
   internal::Progress progress{&p.callback};
   if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
-                                     s.recompute_weights, normals, progress, exec))
+                                     s.recompute_weights, p.guide(), normals, progress, exec))
     return false;
   internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
                                face_normals);
@@ -244,7 +244,8 @@ bool filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_norma
   const internal::Problem p = internal::read_problem(tm, s, np, true, exec);
   auto solver = internal::choose_solver(np);
   std::vector<internal::Vec3> normals;
-  internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, solver, normals, exec);
+  internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, p.guide(), solver,
+                                  normals, exec);
   if(!internal::Progress{&p.callback}(1.0))
     return false;
   internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,

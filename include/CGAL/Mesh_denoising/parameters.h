@@ -15,7 +15,20 @@ namespace Mesh_denoising {
 /// The face neighbourhood \f$ N(i) \f$ over which the bilateral filter averages normals.
 enum class Face_neighborhood {
   edge,   ///< \f$ N_I \f$: the faces that share an edge with \f$ f_i \f$.
-  vertex  ///< \f$ N_{II} \f$: the faces that share at least one vertex with \f$ f_i \f$.
+  vertex, ///< \f$ N_{II} \f$: the faces that share at least one vertex with \f$ f_i \f$.
+  radius  ///< \f$ f_i \f$ and the faces reachable from it across shared vertices through faces
+          ///< whose centroids lie within `neighborhood_radius` of \f$ c_i \f$ (Zhang et al. 2015).
+};
+
+/// \ingroup PkgMeshDenoisingRef
+/// The field that the range Gaussian of the filter is evaluated on. The filter is then a joint
+/// (guided) bilateral filter: \f$ W_s(\|g_i - g_j\|) \f$ in place of \f$ W_s(\|n_i - n_j\|) \f$.
+/// A field given by the caller (`guidance_normal_map`) is a third choice.
+enum class Guidance {
+  none, ///< \f$ g = n \f$: the bilateral filter of Zheng et al. (2011).
+  patch ///< the patch guidance of Zhang et al., "Guided Mesh Normal Filtering" (2015): each face
+        ///< takes the mean normal of the most consistent patch around it, measured again from the
+        ///< current normals at every iteration.
 };
 
 /// \ingroup PkgMeshDenoisingRef
@@ -37,7 +50,12 @@ namespace internal_np {
   X(recompute_weights_t, recompute_weights, recompute_weights)                 \
   X(face_area_t, face_area, face_area_map)                                     \
   X(scheme_t, scheme, scheme)                                                  \
-  X(prevent_face_inversions_t, prevent_face_inversions, prevent_face_inversions)
+  X(prevent_face_inversions_t, prevent_face_inversions, prevent_face_inversions) \
+  X(guidance_t, guidance, guidance)                                            \
+  X(guidance_normal_t, guidance_normal, guidance_normal_map)                   \
+  X(neighborhood_radius_t, neighborhood_radius, neighborhood_radius)           \
+  X(interleave_vertex_updates_t, interleave_vertex_updates,                    \
+    interleave_vertex_updates)
 
 #define CGAL_MESH_DENOISING_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_DECLARE_TAG)

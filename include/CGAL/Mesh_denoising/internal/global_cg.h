@@ -7,7 +7,7 @@
 #ifndef CGAL_MESH_DENOISING_INTERNAL_GLOBAL_CG_H
 #define CGAL_MESH_DENOISING_INTERNAL_GLOBAL_CG_H
 
-#include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
+#include <CGAL/Mesh_denoising/internal/arithmetic.h>
 #include <CGAL/Mesh_denoising/internal/parallel.h>
 
 #include <algorithm>

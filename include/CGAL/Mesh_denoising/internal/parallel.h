@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -66,6 +67,19 @@ inline std::size_t thread_count(const Execution& e)
 #endif
   return 1;
 }
+
+// Progress reporting: the callback sees `offset + scale * fraction`; false from it cancels.
+struct Progress
+{
+  const std::function<bool(double)>* callback = nullptr;
+  double offset = 0, scale = 1;
+
+  bool operator()(double fraction) const
+  {
+    return callback == nullptr || !(*callback) || (*callback)(offset + scale * fraction);
+  }
+};
+
 
 // Calls body(begin, end) on pieces of [0, n) that cover it once; a piece has at least `grain`
 // items, unless it is the only one.

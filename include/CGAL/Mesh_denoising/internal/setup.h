@@ -7,8 +7,9 @@
 #define CGAL_MESH_DENOISING_INTERNAL_SETUP_H
 
 #include <CGAL/Mesh_denoising/parameters.h>
-#include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
-#include <CGAL/Mesh_denoising/internal/bilateral_filter_impl.h>
+
+#include <CGAL/Mesh_denoising/internal/global_filter.h>
+#include <CGAL/Mesh_denoising/internal/vertex_update.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
@@ -34,6 +35,12 @@ constexpr Face_neighborhood default_neighborhood = Face_neighborhood::vertex;
 constexpr bool default_recompute_weights = true;
 constexpr bool default_prevent_face_inversions = false;
 constexpr unsigned max_iterations = 100000;
+// The guided method's own defaults (Zhang et al. 2015, as measured with the benchmark suite):
+// a radius neighbourhood of 2 sigma-bar, sigma_s 0.35 on the guidance, and, in the local scheme,
+// 20 normal iterations each followed by the vertex update.
+constexpr double guided_sigma_s = 0.35;
+constexpr unsigned guided_normal_iterations = 20;
+constexpr double guided_radius_factor = 2.0; // the radius, in mean centroid distances
 
 struct Settings
 {
@@ -46,6 +53,9 @@ struct Settings
   bool recompute_weights = default_recompute_weights;
   Scheme scheme = Scheme::local;
   bool prevent_face_inversions = default_prevent_face_inversions;
+  Guide_kind guide = Guide_kind::normals;
+  double neighborhood_radius = 0; // 0: guided_radius_factor mean centroid distances
+  bool interleave = false;
 };
 
 [[noreturn]] inline void bad_parameter(const std::string& name, const std::string& what, double value)
@@ -71,15 +81,25 @@ Settings read_settings(const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
   Settings s;
-  s.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_s), 0.0);
+  const Guidance guidance = choose_parameter(get_parameter(np, internal_np::guidance), Guidance::none);
+  constexpr bool field_given = !is_default_parameter<NamedParameters, internal_np::guidance_normal_t>::value;
+  if(field_given && guidance == Guidance::patch)
+    throw std::invalid_argument("Mesh_denoising: guidance(Guidance::patch) and guidance_normal_map "
+                                "exclude each other: give one of them");
+  s.guide = field_given ? Guide_kind::field
+                        : (guidance == Guidance::patch ? Guide_kind::patch : Guide_kind::normals);
+  const bool guided = s.guide != Guide_kind::normals;
+  s.scheme = choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local);
+  s.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_s), guided ? guided_sigma_s : 0.0);
   s.sigma_c = choose_parameter(get_parameter(np, internal_np::sigma_c), 0.0);
   s.lambda = choose_parameter(get_parameter(np, internal_np::lambda), default_lambda);
   s.neighborhood = choose_parameter(get_parameter(np, internal_np::face_neighborhood),
-                                    default_neighborhood);
+                                    guided ? Face_neighborhood::radius : default_neighborhood);
   s.normal_iterations = checked_count(
     choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
-                     default_normal_iterations),
+                     guided ? guided_normal_iterations : default_normal_iterations),
     "number_of_iterations");
   s.vertex_iterations = checked_count(
     choose_parameter(get_parameter(np, internal_np::number_of_vertex_iterations),
@@ -87,20 +107,28 @@ Settings read_settings(const NamedParameters& np)
     "number_of_vertex_iterations");
   s.recompute_weights = choose_parameter(get_parameter(np, internal_np::recompute_weights),
                                          default_recompute_weights);
-  s.scheme = choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local);
   s.prevent_face_inversions = choose_parameter(
     get_parameter(np, internal_np::prevent_face_inversions), default_prevent_face_inversions);
+  s.interleave = choose_parameter(get_parameter(np, internal_np::interleave_vertex_updates),
+                                  guided && s.scheme == Scheme::local);
 
-  const bool sigma_s_given =
-    !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::sigma_s_t>::value;
+  const bool sigma_s_given = !is_default_parameter<NamedParameters, internal_np::sigma_s_t>::value;
   if(sigma_s_given && (!(s.sigma_s > 0) || !std::isfinite(s.sigma_s)))
     bad_parameter("sigma_s", "must be positive and finite", s.sigma_s);
-  const bool sigma_c_given =
-    !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::sigma_c_t>::value;
+  const bool sigma_c_given = !is_default_parameter<NamedParameters, internal_np::sigma_c_t>::value;
   if(sigma_c_given && (!(s.sigma_c > 0) || !std::isfinite(s.sigma_c)))
     bad_parameter("sigma_c", "must be positive and finite", s.sigma_c);
   if(!(s.lambda > 0 && s.lambda <= 1))
     bad_parameter("lambda", "must be in (0, 1]", s.lambda);
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::neighborhood_radius_t>::value)
+  {
+    s.neighborhood_radius = CGAL::to_double(get_parameter(np, internal_np::neighborhood_radius));
+    if(!(s.neighborhood_radius > 0) || !std::isfinite(s.neighborhood_radius))
+      bad_parameter("neighborhood_radius", "must be positive and finite", s.neighborhood_radius);
+    if(s.neighborhood != Face_neighborhood::radius)
+      throw std::invalid_argument("Mesh_denoising: neighborhood_radius needs "
+                                  "face_neighborhood(Face_neighborhood::radius)");
+  }
   return s;
 }
 
@@ -121,7 +149,14 @@ struct Problem
   Normal_field field;
   double sigma_s = 0; // the values used: the caller's, or the automatic ones
   double sigma_c = 0;
+  double radius = 0;  // of a radius neighbourhood
+  bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
+  Guide_kind guide_kind = Guide_kind::normals;
+  std::vector<Vec3> guidance_field; // guidance_normal_map, unit vectors
+  Patches patches;                  // patch guidance: the patches' faces and edges
   std::function<bool(double)> callback;
+
+  Guide guide() const { return Guide{guide_kind, &guidance_field, &patches}; }
 };
 
 template <typename TriangleMesh, typename NamedParameters>
@@ -162,21 +197,59 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
       f.areas[get(fim, fd)] = a;
     }
   }
-  // the automatic widths come from the edge neighbours, found in the same pass
-  const bool automatic = !(s.sigma_s > 0 && s.sigma_c > 0);
-  Edge_sums sums;
-  f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
-                               automatic ? &sums : nullptr, &f.centroids, &f.normals);
-  p.sigma_s = s.sigma_s;
-  p.sigma_c = s.sigma_c;
-  if(automatic)
+  p.given_areas =
+    !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_area_t>::value;
+  p.guide_kind = s.guide;
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                       internal_np::guidance_normal_t>::value)
   {
-    const Edge_adjacent_statistics e = edge_adjacent_statistics(sums);
-    p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(e);
-    p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
+    const auto gm = get_parameter(np, internal_np::guidance_normal);
+    p.guidance_field.resize(f.normals.size());
+    for(auto fd : faces(tm))
+    {
+      const auto& g = get(gm, fd);
+      Vec3 v{CGAL::to_double(g.x()), CGAL::to_double(g.y()), CGAL::to_double(g.z())};
+      if(!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw std::invalid_argument("Mesh_denoising: guidance_normal_map gives a NaN or infinite vector");
+      if(!normalize(v))
+        throw std::invalid_argument("Mesh_denoising: guidance_normal_map gives a zero vector");
+      p.guidance_field[get(fim, fd)] = v;
+    }
   }
+  // The automatic widths and the default radius come from the edge neighbours, found in the same
+  // pass as a neighbourhood of faces sharing an edge or a vertex.
+  const bool radius = s.neighborhood == Face_neighborhood::radius;
+  const bool patch = s.guide == Guide_kind::patch;
+  const bool need_sums = !(s.sigma_s > 0 && s.sigma_c > 0) || (radius && !(s.neighborhood_radius > 0));
+  Edge_sums sums;
+  if(!radius)
+    f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
+                                 need_sums ? &sums : nullptr, &f.centroids, &f.normals);
+  if(patch)
+  {
+    p.patches = make_patches(p.mesh,
+                             s.neighborhood == Face_neighborhood::vertex
+                               ? f.neighbors
+                               : face_neighbors(p.mesh, true, exec,
+                                                radius && need_sums ? &sums : nullptr,
+                                                &f.centroids, &f.normals),
+                             exec);
+  }
+  else if(radius && need_sums)
+    face_neighbors(p.mesh, false, exec, &sums, &f.centroids, &f.normals);
+  const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
+  p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(e);
+  p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
   if(!(p.sigma_c > 0))
     p.sigma_c = 1; // no two faces share an edge: the spatial term is irrelevant
+  if(radius)
+  {
+    p.radius = s.neighborhood_radius > 0 ? s.neighborhood_radius
+                                         : guided_radius_factor * e.mean_centroid_distance;
+    // the global scheme's operator wants a symmetric pattern without the face itself
+    const bool local = s.scheme == Scheme::local;
+    f.neighbors = radius_neighbors(p.mesh, f.centroids, p.radius, local, !local, exec);
+  }
   return p;
 }
 

@@ -1,0 +1,329 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Face neighbourhoods on the flat mesh: faces sharing an edge (N_I) or a vertex (N_II), and the
+// statistics of edge-adjacent faces that the automatic widths come from.
+
+#ifndef CGAL_MESH_DENOISING_INTERNAL_NEIGHBORHOODS_H
+#define CGAL_MESH_DENOISING_INTERNAL_NEIGHBORHOODS_H
+
+#include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
+
+#include <algorithm>
+#include <iterator>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+// Sums over the faces that share an edge with one face, for the automatic widths.
+struct Edge_sums
+{
+  std::vector<double> centroid_distance, normal_difference; // per face
+  std::vector<Index> count;
+};
+
+// Face neighbourhoods N_I (shared edge) or N_II (shared vertex), the face itself excluded, in
+// increasing face index. Both are symmetric: j in N(i) iff i in N(j). If `sums` is given, it
+// receives, per face i, the sums of |c_i - c_j| and |n_i - n_j| over its edge neighbours j > i
+// (each edge-adjacent pair once), whatever neighbourhood is built.
+inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
+                          const Execution& exec = {}, Edge_sums* sums = nullptr,
+                          const std::vector<Vec3>* centroids = nullptr,
+                          const std::vector<Vec3>* normals = nullptr)
+{
+  const std::size_t nf = m.number_of_faces();
+  Csr n;
+  resize_large(n.offsets, nf + 1, Index(0));
+  if(sums)
+  {
+    sums->centroid_distance.assign(nf, 0.0);
+    sums->normal_difference.assign(nf, 0.0);
+    sums->count.assign(nf, 0);
+  }
+  // The vertex -> faces rows copied behind one another, each closed by a mark above every face
+  // index, so that the merges below run without tests for the ends of the rows.
+  constexpr Index end_mark = std::numeric_limits<Index>::max();
+  const std::size_t nv = m.number_of_vertices();
+  Scratch<Index> marked_offsets(nv), marked(m.vertex_faces.items.size() + nv);
+  for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t v = begin; v < end; ++v)
+    {
+      const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
+      const std::size_t o = std::size_t(b) + v; // the rows before v and their marks
+      marked_offsets[v] = Index(o);
+      std::copy(m.vertex_faces.items.begin() + b, m.vertex_faces.items.begin() + e,
+                marked.data() + o);
+      marked[o + (e - b)] = end_mark;
+    }
+  });
+  // Writes the neighbours of face i to out, in increasing order, and those after it that share
+  // an edge with it to edge_out (so that each edge-adjacent pair is counted once); returns their
+  // numbers. out needs room for the items of the three rows less two, edge_out for all of them.
+  // A merge of the three sorted rows of the vertices of f_i, in which a face sharing an edge
+  // with f_i appears twice (once per shared vertex) and f_i itself three times. It has no
+  // branches but its loop: each face found is written, then kept or not by how far the write
+  // position moves.
+  auto neighbors_of = [&](Index i, Index* out, Index* edge_out) {
+    const Index* a = marked.data() + marked_offsets[m.faces[i][0]];
+    const Index* b = marked.data() + marked_offsets[m.faces[i][1]];
+    const Index* c = marked.data() + marked_offsets[m.faces[i][2]];
+    std::size_t count = 0, edges = 0;
+    Index last = end_mark;
+    unsigned copies = 0;
+    for(;;)
+    {
+      const Index j = std::min(std::min(*a, *b), *c);
+      const unsigned in_a = *a == j, in_b = *b == j, in_c = *c == j;
+      a += in_a;
+      b += in_b;
+      c += in_c;
+      // a new face closes the one before (j == last only where a degenerate face with a
+      // repeated vertex is listed twice in one row)
+      const bool closes = j != last && last != end_mark && last != i;
+      out[count] = last;
+      edge_out[edges] = last;
+      count += closes && (vertex_neighborhood || copies >= 2);
+      edges += closes && copies >= 2 && last > i;
+      copies = (j == last ? copies : 0u) + in_a + in_b + in_c;
+      last = j;
+      if(j == end_mark)
+        break;
+    }
+    return std::make_pair(count, edges);
+  };
+  // One pass over fixed pieces of the faces, each writing from a bound on the room its faces
+  // can need (the lengths of their rows), then the pieces are copied behind one another into
+  // an array of the exact size: the same arrays whatever the number of threads.
+  constexpr std::size_t piece = 4096;
+  const std::size_t pieces = (nf + piece - 1) / piece;
+  std::vector<std::size_t> bound(pieces + 1, 0), used(pieces, 0);
+  auto room_of = [&](std::size_t i) {
+    std::size_t room = 0;
+    for(Index v : m.faces[i])
+      room += m.vertex_faces.end(v) - m.vertex_faces.begin(v);
+    return room;
+  };
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+      for(std::size_t i = b * piece; i < std::min(nf, (b + 1) * piece); ++i)
+        bound[b + 1] += room_of(i) - 2; // f_i itself is in each of its rows: 3 items it
+                                        // does not keep, less the slot written past the last
+  }, 1);
+  for(std::size_t b = 0; b < pieces; ++b)
+    bound[b + 1] += bound[b];
+  Scratch<Index> written(bound[pieces]);
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    std::vector<Index> edge_items;
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+    {
+      Index* items = written.data() + bound[b];
+      const std::size_t end = std::min(nf, (b + 1) * piece);
+      for(std::size_t i = b * piece; i < end; ++i)
+      {
+        const std::size_t room = room_of(i);
+        if(edge_items.size() < room)
+          edge_items.resize(room);
+        const auto found = neighbors_of(Index(i), items + used[b], edge_items.data());
+        used[b] += found.first;
+        n.offsets[i + 1] = Index(found.first);
+        if(sums)
+        {
+          double distance = 0, difference = 0;
+          for(std::size_t k = 0; k < found.second; ++k)
+          {
+            const Index j = edge_items[k];
+            distance += std::sqrt(squared_length((*centroids)[i] - (*centroids)[j]));
+            difference += std::sqrt(squared_length((*normals)[i] - (*normals)[j]));
+          }
+          sums->centroid_distance[i] = distance;
+          sums->normal_difference[i] = difference;
+          sums->count[i] = Index(found.second);
+        }
+      }
+    }
+  }, 1);
+  for(std::size_t i = 0; i < nf; ++i)
+    n.offsets[i + 1] += n.offsets[i];
+  resize_large(n.items, std::size_t(n.offsets[nf]));
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+      std::copy(written.data() + bound[b], written.data() + bound[b] + used[b],
+                n.items.begin() + n.offsets[b * piece]);
+  }, 1);
+  return n;
+}
+
+// The radius neighbourhood of Zhang et al. (2015): f_i and the faces reachable from f_i across
+// shared vertices through faces whose centroid lies within `radius` of c_i, in increasing face
+// index, from the centroids given. Found by a search that expands each accepted face's vertices
+// once. With `include_self` false, f_i is left out of its own row; with `symmetric`, the rows are
+// completed to j in N(i) iff i in N(j) (the global scheme's operator needs a symmetric pattern;
+// the search alone is not quite, since the faces on the way are measured from c_i).
+inline Csr radius_neighbors(const Flat_mesh& m, const std::vector<Vec3>& centroids, double radius,
+                            bool include_self, bool symmetric, const Execution& exec = {})
+{
+  const std::size_t nf = m.number_of_faces();
+  const double r2 = radius * radius;
+  // fixed pieces of faces, each written into a buffer of its own, then copied behind one another:
+  // the same arrays whatever the number of threads
+  constexpr std::size_t piece = 4096;
+  const std::size_t pieces = (nf + piece - 1) / piece;
+  std::vector<std::vector<Index>> written(pieces);
+  Csr n;
+  resize_large(n.offsets, nf + 1, Index(0));
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    std::vector<Index> row, expanded; // the row is the queue too
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+      for(std::size_t i = b * piece; i < std::min(nf, (b + 1) * piece); ++i)
+      {
+        // a neighbourhood holds a few dozen faces at most: linear searches beat a hash set
+        row.assign(1, Index(i));
+        expanded.clear();
+        for(std::size_t q = 0; q < row.size(); ++q)
+          for(Index v : m.faces[row[q]])
+          {
+            if(std::find(expanded.begin(), expanded.end(), v) != expanded.end())
+              continue;
+            expanded.push_back(v);
+            for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+            {
+              const Index j = m.vertex_faces.items[k];
+              if(squared_length(centroids[j] - centroids[i]) <= r2 &&
+                 std::find(row.begin(), row.end(), j) == row.end())
+                row.push_back(j);
+            }
+          }
+        std::sort(row.begin() + 1, row.end());
+        const auto first = row.begin() + (include_self ? 0 : 1);
+        // f_i in its place among the others
+        if(include_self)
+          std::rotate(row.begin(), row.begin() + 1,
+                      std::lower_bound(row.begin() + 1, row.end(), Index(i)));
+        written[b].insert(written[b].end(), first, row.end());
+        n.offsets[i + 1] = Index(row.end() - first);
+      }
+  }, 1);
+  for(std::size_t i = 0; i < nf; ++i)
+    n.offsets[i + 1] += n.offsets[i];
+  resize_large(n.items, std::size_t(n.offsets[nf]));
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+    {
+      std::copy(written[b].begin(), written[b].end(), n.items.begin() + n.offsets[b * piece]);
+      std::vector<Index>().swap(written[b]);
+    }
+  }, 1);
+  if(!symmetric)
+    return n;
+  // j in N(i) iff i in N(j): each row merged with its column
+  Csr t; // the transpose, rows in increasing order
+  t.offsets.assign(nf + 1, 0);
+  for(Index j : n.items)
+    ++t.offsets[j + 1];
+  for(std::size_t i = 0; i < nf; ++i)
+    t.offsets[i + 1] += t.offsets[i];
+  t.items.resize(n.items.size());
+  {
+    std::vector<Index> at(t.offsets.begin(), t.offsets.end() - 1);
+    for(std::size_t i = 0; i < nf; ++i)
+      for(Index k = n.begin(i); k < n.end(i); ++k)
+        t.items[at[n.items[k]]++] = Index(i);
+  }
+  Csr u;
+  u.offsets.assign(nf + 1, 0);
+  for(std::size_t i = 0; i < nf; ++i)
+  {
+    const auto a0 = n.items.begin() + n.begin(i), a1 = n.items.begin() + n.end(i);
+    const auto b0 = t.items.begin() + t.begin(i), b1 = t.items.begin() + t.end(i);
+    std::set_union(a0, a1, b0, b1, std::back_inserter(u.items));
+    u.offsets[i + 1] = Index(u.items.size());
+  }
+  return u;
+}
+
+// The faces that share an edge with each face (two vertices), picked from its vertex
+// neighbourhood `vertex_nb` (face_neighbors with N_II), in increasing face index.
+inline Csr edge_neighbors_from(const Flat_mesh& m, const Csr& vertex_nb, const Execution& exec = {})
+{
+  const std::size_t nf = m.number_of_faces();
+  auto shares_edge = [&](std::size_t a, Index b) {
+    int shared = 0;
+    for(Index u : m.faces[a])
+      for(Index v : m.faces[b])
+        shared += u == v;
+    return shared >= 2;
+  };
+  Csr n;
+  resize_large(n.offsets, nf + 1, Index(0));
+  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t a = begin; a < end; ++a)
+    {
+      Index count = 0;
+      for(Index k = vertex_nb.begin(a); k < vertex_nb.end(a); ++k)
+        count += shares_edge(a, vertex_nb.items[k]);
+      n.offsets[a + 1] = count;
+    }
+  });
+  for(std::size_t a = 0; a < nf; ++a)
+    n.offsets[a + 1] += n.offsets[a];
+  resize_large(n.items, std::size_t(n.offsets[nf]));
+  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t a = begin; a < end; ++a)
+    {
+      Index at = n.offsets[a];
+      for(Index k = vertex_nb.begin(a); k < vertex_nb.end(a); ++k)
+        if(shares_edge(a, vertex_nb.items[k]))
+          n.items[at++] = vertex_nb.items[k];
+    }
+  });
+  return n;
+}
+
+// Means over the pairs of edge-adjacent faces of the input mesh.
+struct Edge_adjacent_statistics
+{
+  double mean_centroid_distance = 0; // sigma_c when the caller gives none (Section 3)
+  double mean_normal_difference = 0; // mean |n_i - n_j|, a measure of the noise
+};
+
+// The means, from the per-face sums (added in face order, so that the result does not depend on
+// the number of threads).
+inline Edge_adjacent_statistics edge_adjacent_statistics(const Edge_sums& sums)
+{
+  double distance = 0, difference = 0;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < sums.count.size(); ++i)
+  {
+    distance += sums.centroid_distance[i];
+    difference += sums.normal_difference[i];
+    count += sums.count[i];
+  }
+  Edge_adjacent_statistics e;
+  if(count > 0)
+  {
+    e.mean_centroid_distance = distance / double(count);
+    e.mean_normal_difference = difference / double(count);
+  }
+  return e;
+}
+
+inline Edge_adjacent_statistics edge_adjacent_statistics(const Flat_mesh& m,
+                                                         const std::vector<Vec3>& centroids,
+                                                         const std::vector<Vec3>& normals,
+                                                         const Execution& exec = {})
+{
+  Edge_sums sums;
+  face_neighbors(m, false, exec, &sums, &centroids, &normals);
+  return edge_adjacent_statistics(sums);
+}
+
+} // namespace internal
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_INTERNAL_NEIGHBORHOODS_H

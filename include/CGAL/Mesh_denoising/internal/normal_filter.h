@@ -1,0 +1,248 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The bilateral filter on face normals (Zheng, Fu, Au, Tai, TVCG 2011): its weights (Eq. 2-5)
+// and the local scheme, Scheme I (Eq. 6), plain or guided (Zhang et al. 2015): the plain filter
+// is the guided one with the normals as their own guidance.
+
+#ifndef CGAL_MESH_DENOISING_INTERNAL_NORMAL_FILTER_H
+#define CGAL_MESH_DENOISING_INTERNAL_NORMAL_FILTER_H
+
+#include <CGAL/Mesh_denoising/internal/guidance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+// The input of a normal filter: the faces of the mesh with their neighbourhoods.
+struct Normal_field
+{
+  Csr neighbors;              // N_I or N_II
+  std::vector<Vec3> normals;  // input unit normals (zero for a degenerate face)
+  std::vector<Vec3> centroids;
+  std::vector<double> areas;  // sampling weights zeta_ij = S_j
+};
+
+// sigma_s when the caller gives none: it grows with the noise, measured as the mean normal
+// difference d of edge-adjacent faces, sigma_s = clamp(0.8 d + 0.1, 0.2, 0.6). The rule and its
+// constants come from the benchmark suite (doc/results.md); [0.2, 0.6] is the paper's range.
+inline double automatic_sigma_s(const Edge_adjacent_statistics& e)
+{
+  return std::min(0.6, std::max(0.2, 0.8 * e.mean_normal_difference + 0.1));
+}
+
+// The local scheme keeps its weights in single precision, as precise as the exponentials they come
+// from, so that an iteration streams fewer bytes.
+using Local_weight = float;
+
+// The factor the weights of row i are scaled by: 1 / S_i, or 1 / the largest S_j of the row for
+// a face of zero area (1 if that is zero too). It changes no normal, since each is normalised,
+// but keeps the weights near 1 whatever the model's scale (1e-8 or 1e8), far from the limits of
+// single precision, and depends on the row alone, so that a component is filtered the same with
+// or without the others.
+inline double row_area_scale(const Normal_field& field, std::size_t i)
+{
+  const Csr& nb = field.neighbors;
+  double a = field.areas[i];
+  if(!(a > 0))
+    for(Index k = nb.begin(i); k < nb.end(i); ++k)
+      a = std::max(a, field.areas[nb.items[k]]);
+  return a > 0 && std::isfinite(1.0 / a) ? 1.0 / a : 1.0;
+}
+
+// w_ij = row_area_scale(i) * S_j * e^exponent(i, j) for every neighbour pair, kept in precision T.
+template <typename T, typename Exponent>
+std::vector<T> area_weighted_exponentials(const Normal_field& field, const Exponent& exponent,
+                                          const Execution& exec)
+{
+  const Csr& nb = field.neighbors;
+  std::vector<T> w;
+  resize_large(w, nb.items.size());
+  for_blocks(exec, nb.rows(), [&](std::size_t begin, std::size_t end) {
+    std::vector<float> e;
+    for_rows_with_exponentials(nb, begin, end, e, exponent, [&](std::size_t i, const float* ei) {
+      const double scale = row_area_scale(field, i);
+      for(Index k = nb.begin(i); k < nb.end(i); ++k)
+        w[k] = T(scale * field.areas[nb.items[k]] * double(ei[k - nb.begin(i)]));
+    });
+  });
+  return w;
+}
+
+// The parts of omega_ij that do not change with the normals: S_j * W_c (Eq. 3 and 5).
+inline std::vector<Local_weight> spatial_weights(const Normal_field& field, double sigma_c,
+                                                 const Execution& exec = {})
+{
+  const double inv = 1.0 / (2.0 * sigma_c * sigma_c);
+  return area_weighted_exponentials<Local_weight>(
+    field,
+    [&](std::size_t i, Index j) {
+      return -squared_length(field.centroids[i] - field.centroids[j]) * inv;
+    },
+    exec);
+}
+
+// omega_ij = S_j * W_c * W_s with the range term measured on `range` (the input normals, or a
+// guidance field: W_s(|g_i - g_j|)), with one exponential:
+// W_c W_s = exp(-(|c_i - c_j|^2 / 2 sigma_c^2 + |g_i - g_j|^2 / 2 sigma_s^2)); T is the precision
+// they are kept in.
+template <typename T>
+std::vector<T> input_weights(const Normal_field& field, const std::vector<Vec3>& range,
+                             double sigma_s, double sigma_c, const Execution& exec = {})
+{
+  const double inv_c = 1.0 / (2.0 * sigma_c * sigma_c), inv_s = 1.0 / (2.0 * sigma_s * sigma_s);
+  return area_weighted_exponentials<T>(
+    field,
+    [&](std::size_t i, Index j) {
+      return -(squared_length(field.centroids[i] - field.centroids[j]) * inv_c +
+               squared_length(range[i] - range[j]) * inv_s);
+    },
+    exec);
+}
+
+// Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j) from the input normals,
+// with the range term of omega measured on the guidance `guide` (Zhang et al. 2015): the current
+// normals themselves for the plain filter of Zheng et al. (g = n), a patch guidance measured
+// again from the current normals before each iteration, or a field the caller gives.
+// With fixed weights, `w` holds omega measured once, on the input (input_weights). With
+// `recompute_weights`, `w` holds the spatial parts S_j W_c (spatial_weights) and the range term is
+// measured on the current guidance inside each iteration, fused with each row's sum four
+// neighbours at a time (fused_range_sum; where 1/2 sigma_s^2 leaves the float range, or without
+// SSE2, a piece of rows at a time through for_rows_with_exponentials), so that the weights are
+// never stored (this measured faster than a separate pass over all the weights, and than
+// evaluating the symmetric range term once per pair). The iterations run in single
+// precision, on normals padded to 16 bytes (fewer bytes and instructions per gathered neighbour);
+// the results are normalised again in double precision. A face whose weights sum to zero keeps
+// its normal. Returns false if cancelled.
+inline bool iterate_local(const Normal_field& field, const std::vector<Local_weight>& w,
+                          double sigma_s, unsigned iterations, bool recompute_weights,
+                          const Guide& guide, std::vector<Vec3>& out, const Progress& progress,
+                          const Execution& exec = {})
+{
+  const Csr& nb = field.neighbors;
+  const std::size_t n = nb.rows();
+  std::vector<Float4> cur, next, g;
+  resize_large(cur, n);
+  resize_large(next, n);
+  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      cur[i] = to_float4(field.normals[i]);
+  });
+  // the guidance, where it is not the current normals and the range term is measured here
+  const bool guided = recompute_weights && guide.kind != Guide_kind::normals;
+  if(guided && guide.kind == Guide_kind::field)
+  {
+    resize_large(g, n);
+    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i)
+        g[i] = to_float4((*guide.field)[i]);
+    });
+  }
+  std::vector<float> phi, consistency; // scratch of the patch guidance
+  std::vector<Float4> mean;
+  const double inv = 1.0 / (2.0 * sigma_s * sigma_s); // may exceed the float range
+  // where it does not, the range term is measured in single precision, fused with the sum
+  const bool fused = inv < 1e30;
+  [[maybe_unused]] const float scale = fused ? -float(inv) : 0.0f;
+  auto finish_row = [&](std::size_t i, const Float4& sum) {
+    const float l2 = squared_length3(sum);
+    if(l2 > 1e-30f && l2 < 1e30f) // the weights are near 1 (row_area_scale): nearly always
+    {
+      next[i] = (1.0f / std::sqrt(l2)) * sum;
+      return;
+    }
+    Vec3 v = to_vec3(sum); // in double, where l2 cannot underflow
+    next[i] = normalize(v) ? to_float4(v) : cur[i];
+  };
+  for(unsigned it = 0; it < iterations; ++it)
+  {
+    if(guided && guide.kind == Guide_kind::patch)
+      patch_guidance(*guide.patches, cur, field.areas, g, phi, consistency, mean, exec);
+    const std::vector<Float4>& range = guided ? g : cur;
+    for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
+#if defined(CGAL_MESH_DENOISING_FUSED_RANGE_ROWS)
+      if(recompute_weights && fused)
+      {
+        if(guided)
+          for(std::size_t i = begin; i < end; ++i)
+            finish_row(i, fused_range_sum<true>(g.data(), cur.data(), nb.items.data(), w.data(),
+                                                w.size(), nb.begin(i), nb.end(i), i, scale));
+        else
+          for(std::size_t i = begin; i < end; ++i)
+            finish_row(i, fused_range_sum(nullptr, cur.data(), nb.items.data(), w.data(),
+                                          w.size(), nb.begin(i), nb.end(i), i, scale));
+        return;
+      }
+#endif
+      if(recompute_weights)
+      {
+        std::vector<float> e;
+        for_rows_with_exponentials(
+          nb, begin, end, e,
+          [&](std::size_t i, Index j) {
+            return -double(squared_length3(range[i] - range[j])) * inv;
+          },
+          [&](std::size_t i, const float* ei) {
+            Float4 sum{};
+            for(Index k = nb.begin(i); k < nb.end(i); ++k)
+              sum += (w[k] * ei[k - nb.begin(i)]) * cur[nb.items[k]];
+            finish_row(i, sum);
+          });
+        return;
+      }
+      for(std::size_t i = begin; i < end; ++i)
+      {
+        Float4 sum{};
+        for(Index k = nb.begin(i); k < nb.end(i); ++k)
+          sum += w[k] * cur[nb.items[k]];
+        finish_row(i, sum);
+      }
+    });
+    cur.swap(next);
+    if(!progress(double(it + 1) / double(iterations)))
+      return false;
+  }
+  resize_large(out, n);
+  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+    {
+      Vec3 v = to_vec3(cur[i]);
+      out[i] = normalize(v) ? v : Vec3{};
+    }
+  });
+  return true;
+}
+
+// The weights iterate_local starts from: the spatial parts if the range part is to be measured
+// again in each iteration, the whole weights measured once on the input's guidance if not.
+inline std::vector<Local_weight> local_weights(const Normal_field& field, double sigma_s,
+                                               double sigma_c, bool recompute_weights,
+                                               const Guide& guide, const Execution& exec = {})
+{
+  if(recompute_weights)
+    return spatial_weights(field, sigma_c, exec);
+  if(guide.kind == Guide_kind::normals)
+    return input_weights<Local_weight>(field, field.normals, sigma_s, sigma_c, exec);
+  return input_weights<Local_weight>(
+    field, guidance_vectors(guide, field.normals, field.areas, exec), sigma_s, sigma_c, exec);
+}
+
+inline bool filter_normals_local(const Normal_field& field, double sigma_s, double sigma_c,
+                                 unsigned iterations, bool recompute_weights, const Guide& guide,
+                                 std::vector<Vec3>& out, const Progress& progress,
+                                 const Execution& exec = {})
+{
+  return iterate_local(field,
+                       local_weights(field, sigma_s, sigma_c, recompute_weights, guide, exec),
+                       sigma_s, iterations, recompute_weights, guide, out, progress, exec);
+}
+
+} // namespace internal
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_INTERNAL_NORMAL_FILTER_H

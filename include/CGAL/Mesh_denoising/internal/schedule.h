@@ -1,0 +1,82 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The order in which denoise_mesh runs the normal filter and the vertex update: once each, or
+// interleaved.
+
+#ifndef CGAL_MESH_DENOISING_INTERNAL_SCHEDULE_H
+#define CGAL_MESH_DENOISING_INTERNAL_SCHEDULE_H
+
+#include <CGAL/Mesh_denoising/internal/setup.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+// Filters the normals of `p` (the scheme, neighbourhood, weights and guidance that `s` and `p`
+// name) into `normals` and moves the vertices `x` (read from `p`) to fit them. Without
+// interleaving: the filter (K local iterations, or one global solve), then T vertex iterations.
+// Interleaved (Zhang et al. 2015): K rounds of one local iteration (or one global solve) and T
+// vertex iterations, each round starting from the normals, centroids and areas of the moved
+// mesh (the caller's areas, if given, stay); the neighbourhoods are those of the input, and fixed
+// weights are those measured on the input. `normals` are the last round's filtered normals.
+// Returns false if cancelled.
+template <typename Solver>
+bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x,
+             std::vector<Vec3>& normals, const Progress& progress, const Execution& exec)
+{
+  const bool local = s.scheme == Scheme::local;
+  const unsigned rounds = s.interleave ? std::max(1u, s.normal_iterations) : 1u;
+  const unsigned iterations = s.interleave ? std::min(1u, s.normal_iterations) : s.normal_iterations;
+  const Guide guide = p.guide();
+  Normal_field& field = p.field;
+  x = p.mesh.points;
+  std::vector<Local_weight> fixed; // measured once, on the input
+  if(local && !s.recompute_weights)
+    fixed = local_weights(field, p.sigma_s, p.sigma_c, false, guide, exec);
+  const double normal_share = local ? 0.5 : 0.0, round_share = progress.scale / double(rounds);
+  for(unsigned r = 0; r < rounds; ++r)
+  {
+    if(r > 0)
+      compute_face_normals_and_centroids(p.mesh, x, field.normals, field.centroids,
+                                         p.given_areas ? nullptr : &field.areas, exec);
+    const double start = progress.offset + double(r) * round_share;
+    if(local)
+    {
+      const Progress filter_progress{progress.callback, start, round_share * normal_share};
+      // measured on the current mesh: the spatial parts, or, for the one iteration of a round,
+      // the whole weights at once (one exponential per pair instead of two)
+      std::vector<Local_weight> current;
+      const bool whole = s.recompute_weights && s.interleave;
+      if(whole)
+        current = guide.kind == Guide_kind::normals
+                    ? input_weights<Local_weight>(field, field.normals, p.sigma_s, p.sigma_c, exec)
+                    : input_weights<Local_weight>(
+                        field, guidance_vectors(guide, field.normals, field.areas, exec),
+                        p.sigma_s, p.sigma_c, exec);
+      else if(s.recompute_weights)
+        current = spatial_weights(field, p.sigma_c, exec);
+      const std::vector<Local_weight>& w = s.recompute_weights ? current : fixed;
+      if(!iterate_local(field, w, p.sigma_s, iterations, s.recompute_weights && !whole, guide,
+                        normals, filter_progress, exec))
+        return false;
+    }
+    else
+      filter_normals_global(field, p.sigma_s, p.sigma_c, s.lambda, guide, solver, normals, exec);
+    const Progress vertex_progress{progress.callback, start + round_share * normal_share,
+                                   round_share * (1.0 - normal_share)};
+    if(!update_vertices(p.mesh, normals, s.vertex_iterations, x, vertex_progress,
+                        s.prevent_face_inversions, exec))
+      return false;
+  }
+  return true;
+}
+
+} // namespace internal
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_INTERNAL_SCHEDULE_H
