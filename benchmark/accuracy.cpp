@@ -1,4 +1,4 @@
-// Accuracy benchmark for one model: runs Scheme I, Scheme II, UNF, BMF and PMC with their
+// Accuracy benchmark for one model: runs Scheme I, Scheme II, the guided method, UNF, BMF and PMC with their
 // defaults and over a parameter grid, and appends the results to CSV files.
 //
 //   accuracy --label NAME --clean CLEAN (--noisy NOISY | --noise gaussian|impulsive --level L --seed S)
@@ -195,6 +195,30 @@ Method scheme_two(bool quick)
   return m;
 }
 
+// The guided method (Zhang et al. 2015): guidance(Guidance::patch) alone, and a grid around its
+// defaults (local scheme, interleaved, radius neighbourhood).
+Method guided(bool quick)
+{
+  Method m;
+  m.defaults = {"Guided", "defaults: guidance=patch sigma_s=" + fmt(MDI::guided_sigma_s) +
+                            " K=" + fmt(MDI::guided_normal_iterations) + " T=" +
+                            fmt(MDI::guided_vertex_iterations) + " nb=radius r=" +
+                            fmt(MDI::guided_radius_factor) + "*sigma interleave=yes",
+                [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::guidance(MD::Guidance::patch)); }};
+  for(double ss : pick(quick, {0.3, 0.5}, {0.25, 0.3, 0.35, 0.45, 0.6}))
+    for(int K : pick(quick, {20}, {10, 20, 30, 40}))
+      for(int T : pick(quick, {5}, {3, 5, 10}))
+      {
+        const auto np = MD::parameters::guidance(MD::Guidance::patch).sigma_s(ss)
+                          .number_of_iterations(K).number_of_vertex_iterations(T);
+        m.grid.push_back({"Guided",
+                          "guidance=patch sigma_s=" + fmt(ss) + " K=" + fmt(K) + " T=" + fmt(T) +
+                            " nb=radius interleave=yes",
+                          [np](Mesh& x) { MD::denoise_mesh(x, np); }});
+      }
+  return m;
+}
+
 // Runs a baseline on the flat form of `x` and writes the positions back.
 template <typename F>
 void on_flat(Mesh& x, bool vertex_neighborhood, F f)
@@ -335,7 +359,8 @@ int main(int argc, char** argv)
     write_table_row(out, c, Config{"(noisy input)", "", {}}, "input", input);
 
     const auto t_all = Clock::now();
-    for(const Method& m : {scheme_one(quick), scheme_two(quick), unf(quick), bmf(quick, c.mel), pmc(quick, c.mel)})
+    for(const Method& m : {scheme_one(quick), scheme_two(quick), guided(quick), unf(quick),
+                           bmf(quick, c.mel), pmc(quick, c.mel)})
     {
       const auto t_method = Clock::now();
       const Scores d = run_config(c, m.defaults, true);

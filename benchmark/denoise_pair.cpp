@@ -57,7 +57,7 @@ int main(int argc, char** argv)
   int repeat = 1, interleave = -1; // -1: the default
   std::string guidance = "none";
   double radius = 0;
-  bool k_given = false, sigma_given = false, nb_given = false;
+  bool k_given = false, t_given = false, sigma_given = false, nb_given = false;
   bool recompute = MD::internal::default_recompute_weights, prevent = false;
   for(int i = 3; i < argc; ++i)
   {
@@ -69,7 +69,7 @@ int main(int argc, char** argv)
     else if(a == "--guidance") guidance = next();
     else if(a == "--radius") radius = std::atof(next().c_str());
     else if(a == "--interleave") interleave = std::atoi(next().c_str());
-    else if(a == "--vertex-iterations") T = std::atoi(next().c_str());
+    else if(a == "--vertex-iterations") { T = std::atoi(next().c_str()); t_given = true; }
     else if(a == "--lambda") lambda = std::atof(next().c_str());
     else if(a == "--neighborhood") { neighborhood = next(); nb_given = true; }
     else if(a == "--recompute-weights") recompute = true;
@@ -86,6 +86,8 @@ int main(int argc, char** argv)
     sigma_s = MD::internal::guided_sigma_s;
   if(guided && !k_given)
     K = MD::internal::guided_normal_iterations;
+  if(guided && !t_given && scheme == "local")
+    T = MD::internal::guided_vertex_iterations;
   if(guided && !nb_given)
     neighborhood = "radius";
   if(interleave < 0)

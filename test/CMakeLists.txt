@@ -78,9 +78,9 @@ if(TARGET bilateral_denoise)
                --normal-iterations 8 --vertex-iterations 5 --sigma-c 0.02
                OUTPUT ${cli_dir}/edge.ply EXPECT_OUTPUT ON STDOUT "sigma_c=0.02 .*neighborhood=edge.*recompute_weights=yes")
   add_cli_test(guided 0 ARGS ${noisy} ${cli_dir}/guided.off --guidance patch OUTPUT ${cli_dir}/guided.off EXPECT_OUTPUT ON
-               STDOUT "guided by patches.*guidance=patch sigma_s=0.35 \\(guided default\\).*neighborhood=radius radius=[0-9.e-]+ \\(automatic\\) normal_iterations=20 .*interleave=yes vertex_iterations=10")
+               STDOUT "guided by patches.*guidance=patch sigma_s=0.28 \\(guided default\\).*neighborhood=radius radius=[0-9.e-]+ \\(automatic\\) normal_iterations=30 .*interleave=yes vertex_iterations=5")
   add_cli_test(guided_global 0 ARGS ${noisy} ${cli_dir}/guided_global.off --guidance patch --scheme global --radius 0.01
-               OUTPUT ${cli_dir}/guided_global.off EXPECT_OUTPUT ON STDOUT "neighborhood=radius radius=0.01 lambda=0.01 interleave=no")
+               OUTPUT ${cli_dir}/guided_global.off EXPECT_OUTPUT ON STDOUT "neighborhood=radius radius=0.01 lambda=0.01 interleave=no vertex_iterations=10")
   add_cli_test(interleaved_plain 0 ARGS ${noisy} ${cli_dir}/interleaved.off --interleave --neighborhood edge --normal-iterations 3
                OUTPUT ${cli_dir}/interleaved.off EXPECT_OUTPUT ON STDOUT "guidance=none.*neighborhood=edge normal_iterations=3.*interleave=yes")
   add_cli_test(bad_guidance 2 ARGS ${noisy} ${cli_dir}/x.off --guidance cad STDERR "--guidance expects none or patch")

@@ -913,7 +913,7 @@ TEST_CASE(radius_neighborhood)
   CHECK(wrong == 0);
   CHECK(total > 5 * fm.number_of_faces());
 
-  const MD::internal::Csr sym = MD::internal::radius_neighbors(fm, p.field.centroids, p.radius, false, true);
+  const MD::internal::Csr sym = MD::internal::radius_neighbors(fm, vertex_nb, p.field.centroids, p.radius, false, true);
   bool symmetric = true, no_self = true;
   for(std::size_t i = 0; i < sym.rows(); ++i)
     for(auto k = sym.begin(i); k < sym.end(i); ++k)
@@ -969,6 +969,7 @@ TEST_CASE(oracle_guidance)
     const auto same_settings = params::sigma_s(MD::internal::guided_sigma_s)
                                  .number_of_iterations(MD::internal::guided_normal_iterations)
                                  .face_neighborhood(MD::Face_neighborhood::radius)
+                                 .number_of_vertex_iterations(MD::internal::guided_vertex_iterations)
                                  .interleave_vertex_updates(true);
     Mesh with_oracle = noisy, without = noisy, patch = noisy;
     CHECK(MD::denoise_mesh(with_oracle, params::guidance_normal_map(CGAL::make_property_map(gt))));

@@ -43,7 +43,7 @@ struct Options
   // unset: the default of the method (plain or guided), or automatic
   std::optional<double> sigma_s, sigma_c, radius;
   std::optional<long> normal_iterations;
-  long vertex_iterations = MD::internal::default_vertex_iterations;
+  std::optional<long> vertex_iterations;
   double lambda = MD::internal::default_lambda;
   std::optional<MD::Face_neighborhood> neighborhood;
   std::optional<bool> interleave;
@@ -77,7 +77,9 @@ void print_help(std::ostream& os)
         "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
         "                            [" << MD::internal::default_normal_iterations << "; guided "
      << MD::internal::guided_normal_iterations << "]\n"
-        "  --vertex-iterations T     vertex update iterations (per round, interleaved) [" << d.vertex_iterations << "]\n"
+        "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
+        "                            [" << MD::internal::default_vertex_iterations << "; guided, local scheme "
+     << MD::internal::guided_vertex_iterations << "]\n"
         "  --lambda L                data weight of the global scheme, in (0, 1] [" << d.lambda << "]\n"
         "  --neighborhood vertex|edge|radius  faces sharing a vertex, an edge, or within a radius\n"
         "                            [vertex; guided radius]\n"
@@ -123,6 +125,7 @@ struct Resolved
 {
   MD::Face_neighborhood neighborhood;
   long normal_iterations;
+  long vertex_iterations;
   bool interleave;
 };
 
@@ -133,6 +136,7 @@ Resolved resolve(const Options& o)
     MD::internal::read_settings(MD::parameters::guidance(o.guidance).scheme(o.scheme));
   return {o.neighborhood.value_or(d.neighborhood),
           o.normal_iterations.value_or(long(d.normal_iterations)),
+          o.vertex_iterations.value_or(long(d.vertex_iterations)),
           o.interleave.value_or(d.interleave)};
 }
 
@@ -144,7 +148,7 @@ auto parameters_of(const Options& o, const Resolved& r, double sigma_s, double s
     .sigma_c(sigma_c)
     .face_neighborhood(r.neighborhood)
     .number_of_iterations(r.normal_iterations)
-    .number_of_vertex_iterations(o.vertex_iterations)
+    .number_of_vertex_iterations(r.vertex_iterations)
     .recompute_weights(o.recompute_weights)
     .interleave_vertex_updates(r.interleave)
     .lambda(o.lambda);
@@ -313,7 +317,7 @@ int run(const Options& o)
   else
     std::cout << " lambda=" << o.lambda;
   std::cout << " interleave=" << (r.interleave ? "yes" : "no")
-            << " vertex_iterations=" << o.vertex_iterations << "\n";
+            << " vertex_iterations=" << r.vertex_iterations << "\n";
 
   // no two faces share an edge: the spatial term is irrelevant, any width will do
   const auto common = parameters_of(o, r, sigma_s, sigma_c > 0 ? sigma_c : 1.0);

@@ -54,6 +54,20 @@ inline bool normalize(Vec3& v)
   return true;
 }
 
+// The centre of the bounding box of `x` (the origin for none).
+inline Vec3 bounding_box_center(const std::vector<Vec3>& x)
+{
+  if(x.empty())
+    return Vec3{};
+  Vec3 lo = x[0], hi = x[0];
+  for(const Vec3& p : x)
+  {
+    lo = Vec3{std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = Vec3{std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  return 0.5 * (lo + hi);
+}
+
 // e^x for x <= 0, lane by lane, in single precision: 0 below -87, else within 3e-7 relative
 // plus |x| 6e-8 from rounding x to a float (so within 1.3e-6 where e^x > 1e-7). The weights
 // need no more, and this form vectorises: x = k ln2 + r with |r| <= ln2/2, k read off the
@@ -209,6 +223,64 @@ inline Float4 fused_range_sum(const Float4* guide, const Float4* normals, const 
   return sum;
 }
 #endif
+
+// sum_k S_j e^(scale_c |c_i - c_j|^2 + scale_s |g_i - g_j|^2) n_j over the items k in [b, e) of
+// row i, j = items[k]: one iteration of the joint bilateral filter with its whole weights measured
+// on the spot, from the centroids c (as offsets from a point near the mesh, so that floats keep
+// their differences), the guidance g, the normals n and the areas S, all in single precision,
+// scale_c and scale_s <= 0 and finite. Four items at a time in SSE registers where there are,
+// one at a time elsewhere (with the same exponential); the products are added in item order.
+inline Float4 fused_bilateral_sum(const Float4* centroids, const Float4* guide,
+                                  const Float4* normals, const float* areas, const Index* items,
+                                  Index b, Index e, std::size_t i, float scale_c, float scale_s)
+{
+#if defined(CGAL_MESH_DENOISING_FUSED_RANGE_ROWS)
+  const __m128 ci = centroids[i], gi = guide[i];
+  __m128 sum = _mm_setzero_ps();
+  // the squared lengths of four differences, one per lane
+  auto lengths = [](__m128 d0, __m128 d1, __m128 d2, __m128 d3) {
+    d0 = _mm_mul_ps(d0, d0);
+    d1 = _mm_mul_ps(d1, d1);
+    d2 = _mm_mul_ps(d2, d2);
+    d3 = _mm_mul_ps(d3, d3);
+    const __m128 t0 = _mm_unpacklo_ps(d0, d1), t1 = _mm_unpackhi_ps(d0, d1),
+                 t2 = _mm_unpacklo_ps(d2, d3), t3 = _mm_unpackhi_ps(d2, d3);
+    return _mm_add_ps(_mm_add_ps(_mm_movelh_ps(t0, t2), _mm_movehl_ps(t2, t0)),
+                      _mm_movelh_ps(t1, t3));
+  };
+  for(Index k = b; k < e; k += 4)
+  {
+    const Index left = e - k; // >= 1
+    const Index j0 = items[k], j1 = items[k + (left > 1 ? 1 : 0)],
+                j2 = items[k + (left > 2 ? 2 : 0)], j3 = items[k + (left > 3 ? 3 : 0)];
+    const __m128 lc = lengths(_mm_sub_ps(centroids[j0], ci), _mm_sub_ps(centroids[j1], ci),
+                              _mm_sub_ps(centroids[j2], ci), _mm_sub_ps(centroids[j3], ci));
+    const __m128 lg = lengths(_mm_sub_ps(guide[j0], gi), _mm_sub_ps(guide[j1], gi),
+                              _mm_sub_ps(guide[j2], gi), _mm_sub_ps(guide[j3], gi));
+    const __m128 x = _mm_add_ps(_mm_mul_ps(lc, _mm_set1_ps(scale_c)),
+                                _mm_mul_ps(lg, _mm_set1_ps(scale_s)));
+    // lanes past the row's end get no weight
+    const __m128 s = _mm_setr_ps(areas[j0], left > 1 ? areas[j1] : 0.0f,
+                                 left > 2 ? areas[j2] : 0.0f, left > 3 ? areas[j3] : 0.0f);
+    const __m128 we = _mm_mul_ps(s, exp_nonpositive_lanes<Float4, Uint4>(x));
+    sum = _mm_add_ps(sum, _mm_mul_ps(_mm_shuffle_ps(we, we, _MM_SHUFFLE(0, 0, 0, 0)), normals[j0]));
+    sum = _mm_add_ps(sum, _mm_mul_ps(_mm_shuffle_ps(we, we, _MM_SHUFFLE(1, 1, 1, 1)), normals[j1]));
+    sum = _mm_add_ps(sum, _mm_mul_ps(_mm_shuffle_ps(we, we, _MM_SHUFFLE(2, 2, 2, 2)), normals[j2]));
+    sum = _mm_add_ps(sum, _mm_mul_ps(_mm_shuffle_ps(we, we, _MM_SHUFFLE(3, 3, 3, 3)), normals[j3]));
+  }
+  return sum;
+#else
+  Float4 sum{};
+  for(Index k = b; k < e; ++k)
+  {
+    const Index j = items[k];
+    const float x = scale_c * squared_length3(centroids[j] - centroids[i]) +
+                    scale_s * squared_length3(guide[j] - guide[i]);
+    sum += (areas[j] * exp_nonpositive_lanes<float, std::uint32_t>(x)) * normals[j];
+  }
+  return sum;
+#endif
+}
 
 // Compressed sparse rows: the items of row r are items[offsets[r] .. offsets[r+1]).
 struct Csr

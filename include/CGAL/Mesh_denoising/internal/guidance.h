@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace CGAL {
@@ -41,41 +43,17 @@ inline Patches make_patches(const Flat_mesh& m, Csr vertex_neighbors, const Exec
   Patches p;
   p.members = std::move(vertex_neighbors);
   p.edges = edge_neighbors_from(m, p.members, exec);
-  const std::size_t nf = p.members.rows();
-  // a face is in P_k if it shares a vertex with f_k (f_k too)
-  auto inside = [&](std::size_t k, Index b) {
-    const std::array<Index, 3>&t = m.faces[k], &u = m.faces[b];
-    return ((u[0] == t[0]) | (u[0] == t[1]) | (u[0] == t[2]) | (u[1] == t[0]) | (u[1] == t[1]) |
-            (u[1] == t[2]) | (u[2] == t[0]) | (u[2] == t[1]) | (u[2] == t[2])) != 0;
-  };
-  auto for_each_edge = [&](std::size_t k, auto&& f) {
+  p.interior = rows_by_pieces(p.members.rows(), exec, [&](std::size_t k, std::vector<Index>& out) {
+    // the edges from a member to a later member; a face is a member if it shares a vertex with
+    // f_k (f_k too)
     auto of = [&](Index a) {
       for(Index e = p.edges.begin(a); e < p.edges.end(a); ++e)
-        if(p.edges.items[e] > a && inside(k, p.edges.items[e]))
-          f(e);
+        if(p.edges.items[e] > a && share_a_vertex(m.faces[k], m.faces[p.edges.items[e]]))
+          out.push_back(e);
     };
     of(Index(k));
     for(Index q = p.members.begin(k); q < p.members.end(k); ++q)
       of(p.members.items[q]);
-  };
-  resize_large(p.interior.offsets, nf + 1, Index(0));
-  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t k = begin; k < end; ++k)
-    {
-      Index count = 0;
-      for_each_edge(k, [&](Index) { ++count; });
-      p.interior.offsets[k + 1] = count;
-    }
-  });
-  for(std::size_t k = 0; k < nf; ++k)
-    p.interior.offsets[k + 1] += p.interior.offsets[k];
-  resize_large(p.interior.items, std::size_t(p.interior.offsets[nf]));
-  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t k = begin; k < end; ++k)
-    {
-      Index at = p.interior.offsets[k];
-      for_each_edge(k, [&](Index e) { p.interior.items[at++] = e; });
-    }
   });
   return p;
 }
@@ -94,9 +72,10 @@ struct Guide
 // spread over many edges (noise) rather than concentrated on one (a sharp edge inside it). Face i
 // takes g_i = normalize(sum_{a in P_k} S_a n_a) for the k in {i} u N_II(i) of least H(P_k), the
 // first of them in that order (i, then increasing index) on a tie, so that the result does not
-// depend on the threads. `phi`, `consistency` and `mean` are scratch.
+// depend on the threads. The areas may have any common scale (relative_areas). `phi`,
+// `consistency` and `mean` are scratch.
 inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
-                           const std::vector<double>& areas, std::vector<Float4>& guide,
+                           const std::vector<float>& areas, std::vector<Float4>& guide,
                            std::vector<float>& phi, std::vector<float>& consistency,
                            std::vector<Float4>& mean, const Execution& exec)
 {
@@ -118,38 +97,53 @@ inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
         phi[k] = edges.items[k] > a ? std::sqrt(squared_length3(n[a] - n[edges.items[k]])) : 0.0f;
   });
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
-    std::vector<Index> members;
-    std::vector<float> soa; // x, y, z of the members, each padded to a multiple of 4
+    // x, y, z of the members of a patch, each padded to a multiple of 4: on the stack for the
+    // patches of up to 64 faces (all but those around vertices of very high valence)
+    constexpr std::size_t stack_size = 64;
+    alignas(16) float stack[3 * stack_size];
+    std::vector<float> heap;
     for(std::size_t k = begin; k < end; ++k)
     {
-      members.assign(1, Index(k));
-      members.insert(members.end(), rows.items.begin() + rows.begin(k),
-                     rows.items.begin() + rows.end(k));
-      const std::size_t count = members.size(), padded = (count + 3) & ~std::size_t(3);
-      // D(P)^2: the largest squared distance between two normals of the patch. The lanes past
-      // the last member repeat member 0, and a group may hold members before a: every value is
-      // that of some pair of members (or 0), so the largest is D^2.
-      soa.resize(3 * padded);
+      const Index* row = rows.items.data() + rows.begin(k);
+      const std::size_t count = 1 + (rows.end(k) - rows.begin(k)),
+                        padded = (count + 3) & ~std::size_t(3);
+      float* soa = stack;
+      if(padded > stack_size)
+      {
+        heap.resize(3 * padded + 4);
+        soa = heap.data() + ((4 - (reinterpret_cast<std::uintptr_t>(heap.data()) / sizeof(float)) % 4) % 4);
+      }
+      float* sx = soa;
+      float* sy = soa + padded;
+      float* sz = soa + 2 * padded;
+      // the members' normals, and m_P = sum S_a n_a; the lanes past the last member repeat f_k
+      Float4 m{};
       for(std::size_t q = 0; q < padded; ++q)
       {
-        const Float4& v = n[members[q < count ? q : 0]];
-        soa[q] = v[0];
-        soa[padded + q] = v[1];
-        soa[2 * padded + q] = v[2];
+        const Index a = q == 0 || q >= count ? Index(k) : row[q - 1];
+        const Float4& v = n[a];
+        sx[q] = v[0];
+        sy[q] = v[1];
+        sz[q] = v[2];
+        if(q < count)
+          m += areas[a] * v;
       }
+      const float ml = squared_length3(m);
+      mean[k] = ml > 0 ? (1.0f / std::sqrt(ml)) * m : n[k];
+      // D(P)^2, the largest squared distance between two normals of the patch: a group of four
+      // may hold members before a, and every value is that of some pair of members (or 0)
       float d2 = 0;
 #if defined(__GNUC__)
       Float4 widest{};
       for(std::size_t a = 0; a + 1 < count; ++a)
       {
-        const Float4 ax = Float4{} + soa[a], ay = Float4{} + soa[padded + a],
-                     az = Float4{} + soa[2 * padded + a];
+        const Float4 ax = Float4{} + sx[a], ay = Float4{} + sy[a], az = Float4{} + sz[a];
         for(std::size_t q = (a + 1) & ~std::size_t(3); q < padded; q += 4)
         {
           Float4 x, y, z;
-          std::memcpy(&x, &soa[q], sizeof x);
-          std::memcpy(&y, &soa[padded + q], sizeof y);
-          std::memcpy(&z, &soa[2 * padded + q], sizeof z);
+          std::memcpy(&x, sx + q, sizeof x);
+          std::memcpy(&y, sy + q, sizeof y);
+          std::memcpy(&z, sz + q, sizeof z);
           x -= ax;
           y -= ay;
           z -= az;
@@ -161,7 +155,10 @@ inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
 #else
       for(std::size_t a = 0; a + 1 < count; ++a)
         for(std::size_t b = a + 1; b < count; ++b)
-          d2 = std::max(d2, squared_length3(n[members[a]] - n[members[b]]));
+        {
+          const float dx = sx[a] - sx[b], dy = sy[a] - sy[b], dz = sz[a] - sz[b];
+          d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
+        }
 #endif
       float largest = 0, sum = 0; // R(P)
       for(Index q = patches.interior.begin(k); q < patches.interior.end(k); ++q)
@@ -171,10 +168,6 @@ inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
         sum += f;
       }
       consistency[k] = std::sqrt(d2) * (largest / (1e-9f + sum));
-      Vec3 m;
-      for(Index a : members)
-        m += areas[a] * to_vec3(n[a]);
-      mean[k] = normalize(m) ? to_float4(m) : n[k];
     }
   });
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
@@ -187,6 +180,20 @@ inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
       guide[i] = mean[best];
     }
   });
+}
+
+// The areas in single precision, relative to their mean (1 where they are all zero), so that
+// sums of them stay far from the limits of floats at any model scale.
+inline std::vector<float> relative_areas(const std::vector<double>& areas)
+{
+  double mean = 0;
+  for(double a : areas)
+    mean += a;
+  mean /= double(std::max<std::size_t>(areas.size(), 1));
+  std::vector<float> r(areas.size());
+  for(std::size_t i = 0; i < areas.size(); ++i)
+    r[i] = mean > 0 && std::isfinite(1.0 / mean) ? float(areas[i] / mean) : 1.0f;
+  return r;
 }
 
 // The guidance `g` describes, measured on `normals`, as double-precision vectors (for the
@@ -203,7 +210,7 @@ inline std::vector<Vec3> guidance_vectors(const Guide& g, const std::vector<Vec3
     n[i] = to_float4(normals[i]);
   std::vector<float> phi, consistency;
   std::vector<Float4> mean;
-  patch_guidance(*g.patches, n, areas, guide, phi, consistency, mean, exec);
+  patch_guidance(*g.patches, n, relative_areas(areas), guide, phi, consistency, mean, exec);
   std::vector<Vec3> out(normals.size());
   for(std::size_t i = 0; i < normals.size(); ++i)
     out[i] = to_vec3(guide[i]);

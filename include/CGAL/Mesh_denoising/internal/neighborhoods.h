@@ -10,6 +10,7 @@
 #include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <iterator>
 #include <cmath>
 #include <limits>
@@ -158,59 +159,31 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   return n;
 }
 
-// The radius neighbourhood of Zhang et al. (2015): f_i and the faces reachable from f_i across
-// shared vertices through faces whose centroid lies within `radius` of c_i, in increasing face
-// index, from the centroids given. Found by a search that expands each accepted face's vertices
-// once. With `include_self` false, f_i is left out of its own row; with `symmetric`, the rows are
-// completed to j in N(i) iff i in N(j) (the global scheme's operator needs a symmetric pattern;
-// the search alone is not quite, since the faces on the way are measured from c_i).
-inline Csr radius_neighbors(const Flat_mesh& m, const std::vector<Vec3>& centroids, double radius,
-                            bool include_self, bool symmetric, const Execution& exec = {})
+// A Csr of `rows` rows, row r holding what append(r, out) appends to `out`: fixed pieces of rows,
+// each written into a buffer of its own, then copied behind one another, so that the arrays are
+// the same whatever the number of threads. Each run of pieces calls a copy of `append`, which
+// may keep scratch space of its own.
+template <typename Append>
+Csr rows_by_pieces(std::size_t rows, const Execution& exec, const Append& append)
 {
-  const std::size_t nf = m.number_of_faces();
-  const double r2 = radius * radius;
-  // fixed pieces of faces, each written into a buffer of its own, then copied behind one another:
-  // the same arrays whatever the number of threads
   constexpr std::size_t piece = 4096;
-  const std::size_t pieces = (nf + piece - 1) / piece;
+  const std::size_t pieces = (rows + piece - 1) / piece;
   std::vector<std::vector<Index>> written(pieces);
   Csr n;
-  resize_large(n.offsets, nf + 1, Index(0));
+  resize_large(n.offsets, rows + 1, Index(0));
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
-    std::vector<Index> row, expanded; // the row is the queue too
+    Append own = append;
     for(std::size_t b = first_piece; b < last_piece; ++b)
-      for(std::size_t i = b * piece; i < std::min(nf, (b + 1) * piece); ++i)
+      for(std::size_t r = b * piece; r < std::min(rows, (b + 1) * piece); ++r)
       {
-        // a neighbourhood holds a few dozen faces at most: linear searches beat a hash set
-        row.assign(1, Index(i));
-        expanded.clear();
-        for(std::size_t q = 0; q < row.size(); ++q)
-          for(Index v : m.faces[row[q]])
-          {
-            if(std::find(expanded.begin(), expanded.end(), v) != expanded.end())
-              continue;
-            expanded.push_back(v);
-            for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
-            {
-              const Index j = m.vertex_faces.items[k];
-              if(squared_length(centroids[j] - centroids[i]) <= r2 &&
-                 std::find(row.begin(), row.end(), j) == row.end())
-                row.push_back(j);
-            }
-          }
-        std::sort(row.begin() + 1, row.end());
-        const auto first = row.begin() + (include_self ? 0 : 1);
-        // f_i in its place among the others
-        if(include_self)
-          std::rotate(row.begin(), row.begin() + 1,
-                      std::lower_bound(row.begin() + 1, row.end(), Index(i)));
-        written[b].insert(written[b].end(), first, row.end());
-        n.offsets[i + 1] = Index(row.end() - first);
+        const std::size_t before = written[b].size();
+        own(r, written[b]);
+        n.offsets[r + 1] = Index(written[b].size() - before);
       }
   }, 1);
-  for(std::size_t i = 0; i < nf; ++i)
-    n.offsets[i + 1] += n.offsets[i];
-  resize_large(n.items, std::size_t(n.offsets[nf]));
+  for(std::size_t r = 0; r < rows; ++r)
+    n.offsets[r + 1] += n.offsets[r];
+  resize_large(n.items, std::size_t(n.offsets[rows]));
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
     for(std::size_t b = first_piece; b < last_piece; ++b)
     {
@@ -218,6 +191,61 @@ inline Csr radius_neighbors(const Flat_mesh& m, const std::vector<Vec3>& centroi
       std::vector<Index>().swap(written[b]);
     }
   }, 1);
+  return n;
+}
+
+// true if the triangles t and u share a vertex
+inline bool share_a_vertex(const std::array<Index, 3>& t, const std::array<Index, 3>& u)
+{
+  return ((u[0] == t[0]) | (u[0] == t[1]) | (u[0] == t[2]) | (u[1] == t[0]) | (u[1] == t[1]) |
+          (u[1] == t[2]) | (u[2] == t[0]) | (u[2] == t[1]) | (u[2] == t[2])) != 0;
+}
+
+// The radius neighbourhood of Zhang et al. (2015): f_i and the faces reachable from f_i across
+// shared vertices through faces whose centroid lies within `radius` of c_i, in increasing face
+// index, from the centroids given. The search starts from the vertex neighbourhood `vertex_nb`
+// (N_II, face_neighbors), then expands the vertices of the faces it accepts that f_i does not
+// have, each once. With `include_self` false, f_i is left out of its own row; with `symmetric`,
+// the rows are completed to j in N(i) iff i in N(j) (the global scheme's operator needs a
+// symmetric pattern; the search alone is not quite, since the faces on the way are measured
+// from c_i).
+inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
+                            const std::vector<Vec3>& centroids, double radius, bool include_self,
+                            bool symmetric, const Execution& exec = {})
+{
+  const std::size_t nf = m.number_of_faces();
+  const double r2 = radius * radius;
+  std::vector<Index> row, expanded; // scratch, copied for each run: a few dozen items each
+  Csr n = rows_by_pieces(nf, exec, [&m, &vertex_nb, &centroids, r2, include_self, row, expanded](
+                                     std::size_t i, std::vector<Index>& out) mutable {
+    const std::array<Index, 3>& t = m.faces[i];
+    const Vec3& c = centroids[i];
+    row.assign(1, Index(i));
+    for(Index k = vertex_nb.begin(i); k < vertex_nb.end(i); ++k)
+      if(squared_length(centroids[vertex_nb.items[k]] - c) <= r2)
+        row.push_back(vertex_nb.items[k]);
+    const std::size_t ring = row.size(); // the faces beyond N_II(i) come after
+    expanded.clear();
+    for(std::size_t q = 1; q < row.size(); ++q) // the row is the queue too
+      for(Index v : m.faces[row[q]])
+      {
+        if(v == t[0] || v == t[1] || v == t[2] ||
+           std::find(expanded.begin(), expanded.end(), v) != expanded.end())
+          continue;
+        expanded.push_back(v);
+        for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+        {
+          const Index j = m.vertex_faces.items[k];
+          if(!share_a_vertex(t, m.faces[j]) && squared_length(centroids[j] - c) <= r2 &&
+             std::find(row.begin() + ring, row.end(), j) == row.end())
+            row.push_back(j);
+        }
+      }
+    if(include_self)
+      row.push_back(Index(i));
+    std::sort(row.begin() + 1, row.end());
+    out.insert(out.end(), row.begin() + 1, row.end());
+  });
   if(!symmetric)
     return n;
   // j in N(i) iff i in N(j): each row merged with its column
@@ -250,38 +278,17 @@ inline Csr radius_neighbors(const Flat_mesh& m, const std::vector<Vec3>& centroi
 // neighbourhood `vertex_nb` (face_neighbors with N_II), in increasing face index.
 inline Csr edge_neighbors_from(const Flat_mesh& m, const Csr& vertex_nb, const Execution& exec = {})
 {
-  const std::size_t nf = m.number_of_faces();
-  auto shares_edge = [&](std::size_t a, Index b) {
-    int shared = 0;
-    for(Index u : m.faces[a])
-      for(Index v : m.faces[b])
-        shared += u == v;
-    return shared >= 2;
-  };
-  Csr n;
-  resize_large(n.offsets, nf + 1, Index(0));
-  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t a = begin; a < end; ++a)
+  return rows_by_pieces(m.number_of_faces(), exec, [&](std::size_t a, std::vector<Index>& out) {
+    for(Index k = vertex_nb.begin(a); k < vertex_nb.end(a); ++k)
     {
-      Index count = 0;
-      for(Index k = vertex_nb.begin(a); k < vertex_nb.end(a); ++k)
-        count += shares_edge(a, vertex_nb.items[k]);
-      n.offsets[a + 1] = count;
+      int shared = 0;
+      for(Index u : m.faces[a])
+        for(Index v : m.faces[vertex_nb.items[k]])
+          shared += u == v;
+      if(shared >= 2)
+        out.push_back(vertex_nb.items[k]);
     }
   });
-  for(std::size_t a = 0; a < nf; ++a)
-    n.offsets[a + 1] += n.offsets[a];
-  resize_large(n.items, std::size_t(n.offsets[nf]));
-  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t a = begin; a < end; ++a)
-    {
-      Index at = n.offsets[a];
-      for(Index k = vertex_nb.begin(a); k < vertex_nb.end(a); ++k)
-        if(shares_edge(a, vertex_nb.items[k]))
-          n.items[at++] = vertex_nb.items[k];
-    }
-  });
-  return n;
 }
 
 // Means over the pairs of edge-adjacent faces of the input mesh.

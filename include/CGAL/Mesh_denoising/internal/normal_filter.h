@@ -144,6 +144,8 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
   }
   std::vector<float> phi, consistency; // scratch of the patch guidance
   std::vector<Float4> mean;
+  const std::vector<float> areas =
+    guided && guide.kind == Guide_kind::patch ? relative_areas(field.areas) : std::vector<float>();
   const double inv = 1.0 / (2.0 * sigma_s * sigma_s); // may exceed the float range
   // where it does not, the range term is measured in single precision, fused with the sum
   const bool fused = inv < 1e30;
@@ -161,7 +163,7 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
   for(unsigned it = 0; it < iterations; ++it)
   {
     if(guided && guide.kind == Guide_kind::patch)
-      patch_guidance(*guide.patches, cur, field.areas, g, phi, consistency, mean, exec);
+      patch_guidance(*guide.patches, cur, areas, g, phi, consistency, mean, exec);
     const std::vector<Float4>& range = guided ? g : cur;
     for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
 #if defined(CGAL_MESH_DENOISING_FUSED_RANGE_ROWS)
@@ -215,6 +217,82 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
     }
   });
   return true;
+}
+
+// The arrays of one round of the interleaved schedule, kept from round to round.
+struct Round_arrays
+{
+  std::vector<Float4> normals, centroids, guide, filtered, given;
+  std::vector<float> areas, phi, consistency; // areas relative to their mean
+  std::vector<Float4> mean;
+};
+
+// One iteration of the filter on the mesh with positions `x`, for a round of the interleaved
+// schedule: the normals, centroids and areas (the caller's `given_areas` if not empty) of the
+// moved mesh, its guidance, then n_i <- normalize(sum_j S_j W_c W_s(|g_i - g_j|) n_j) with the
+// whole weights measured on the spot (fused_bilateral_sum), all in single precision; the
+// centroids as offsets from `origin`. A face whose weights sum to zero keeps its normal. The
+// result, normalised again in double precision, goes to `out`.
+inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const Csr& nb,
+                         const Guide& guide, double sigma_s, double sigma_c, const Vec3& origin,
+                         const std::vector<double>& given_areas, Round_arrays& r,
+                         std::vector<Vec3>& out, const Execution& exec)
+{
+  const std::size_t nf = m.number_of_faces();
+  resize_large(r.normals, nf);
+  resize_large(r.centroids, nf);
+  resize_large(r.filtered, nf);
+  std::vector<double> areas(nf);
+  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t f = begin; f < end; ++f)
+    {
+      const Vec3& a = x[m.faces[f][0]];
+      const Vec3& b = x[m.faces[f][1]];
+      const Vec3& c = x[m.faces[f][2]];
+      Vec3 n = cross(b - a, c - a);
+      areas[f] = 0.5 * std::sqrt(squared_length(n));
+      r.normals[f] = normalize(n) ? to_float4(n) : Float4{};
+      r.centroids[f] = to_float4(one_third * (a + b + c) - origin);
+    }
+  });
+  r.areas = relative_areas(given_areas.empty() ? areas : given_areas);
+  const std::vector<Float4>* g = &r.normals;
+  if(guide.kind == Guide_kind::patch)
+  {
+    patch_guidance(*guide.patches, r.normals, r.areas, r.guide, r.phi, r.consistency, r.mean,
+                   exec);
+    g = &r.guide;
+  }
+  else if(guide.kind == Guide_kind::field)
+  {
+    if(r.given.size() != nf)
+    {
+      resize_large(r.given, nf);
+      for(std::size_t f = 0; f < nf; ++f)
+        r.given[f] = to_float4((*guide.field)[f]);
+    }
+    g = &r.given;
+  }
+  // where 1 / 2 sigma^2 leaves the float range, any weight but that of an equal vector vanishes
+  const float scale_c = float(-std::min(1e30, 1.0 / (2.0 * sigma_c * sigma_c)));
+  const float scale_s = float(-std::min(1e30, 1.0 / (2.0 * sigma_s * sigma_s)));
+  resize_large(out, nf);
+  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i)
+    {
+      const Float4 sum = fused_bilateral_sum(r.centroids.data(), g->data(), r.normals.data(),
+                                             r.areas.data(), nb.items.data(), nb.begin(i),
+                                             nb.end(i), i, scale_c, scale_s);
+      Vec3 v = to_vec3(sum);
+      if(!normalize(v))
+      {
+        v = to_vec3(r.normals[i]);
+        if(!normalize(v))
+          v = Vec3{};
+      }
+      out[i] = v;
+    }
+  });
 }
 
 // The weights iterate_local starts from: the spatial parts if the range part is to be measured

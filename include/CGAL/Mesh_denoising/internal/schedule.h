@@ -22,7 +22,9 @@ namespace internal {
 // Interleaved (Zhang et al. 2015): K rounds of one local iteration (or one global solve) and T
 // vertex iterations, each round starting from the normals, centroids and areas of the moved
 // mesh (the caller's areas, if given, stay); the neighbourhoods are those of the input, and fixed
-// weights are those measured on the input. `normals` are the last round's filtered normals.
+// weights are those measured on the input. Where the weights are recomputed, a round measures
+// them whole in one fused pass in single precision (filter_round). `normals` are the last round's
+// filtered normals.
 // Returns false if cancelled.
 template <typename Solver>
 bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x,
@@ -35,34 +37,41 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
   Normal_field& field = p.field;
   x = p.mesh.points;
   std::vector<Local_weight> fixed; // measured once, on the input
+  // rounds of one local iteration with recomputed weights: fused (filter_round)
+  const bool fused = local && s.interleave && s.recompute_weights && iterations == 1;
+  Round_arrays round;
+  const Vec3 origin = bounding_box_center(x);
   if(local && !s.recompute_weights)
     fixed = local_weights(field, p.sigma_s, p.sigma_c, false, guide, exec);
   const double normal_share = local ? 0.5 : 0.0, round_share = progress.scale / double(rounds);
   for(unsigned r = 0; r < rounds; ++r)
   {
-    if(r > 0)
+    // the fused rounds measure the moved mesh themselves
+    if(r > 0 && !fused)
       compute_face_normals_and_centroids(p.mesh, x, field.normals, field.centroids,
                                          p.given_areas ? nullptr : &field.areas, exec);
     const double start = progress.offset + double(r) * round_share;
     if(local)
     {
       const Progress filter_progress{progress.callback, start, round_share * normal_share};
-      // measured on the current mesh: the spatial parts, or, for the one iteration of a round,
-      // the whole weights at once (one exponential per pair instead of two)
-      std::vector<Local_weight> current;
-      const bool whole = s.recompute_weights && s.interleave;
-      if(whole)
-        current = guide.kind == Guide_kind::normals
-                    ? input_weights<Local_weight>(field, field.normals, p.sigma_s, p.sigma_c, exec)
-                    : input_weights<Local_weight>(
-                        field, guidance_vectors(guide, field.normals, field.areas, exec),
-                        p.sigma_s, p.sigma_c, exec);
-      else if(s.recompute_weights)
-        current = spatial_weights(field, p.sigma_c, exec);
-      const std::vector<Local_weight>& w = s.recompute_weights ? current : fixed;
-      if(!iterate_local(field, w, p.sigma_s, iterations, s.recompute_weights && !whole, guide,
-                        normals, filter_progress, exec))
-        return false;
+      if(fused)
+      {
+        // one iteration, its whole weights measured on the moved mesh at once
+        filter_round(p.mesh, x, field.neighbors, guide, p.sigma_s, p.sigma_c, origin,
+                     p.given_areas ? field.areas : std::vector<double>(), round, normals, exec);
+        if(!filter_progress(1.0))
+          return false;
+      }
+      else
+      {
+        std::vector<Local_weight> spatial; // measured on the current centroids
+        if(s.recompute_weights)
+          spatial = spatial_weights(field, p.sigma_c, exec);
+        const std::vector<Local_weight>& w = s.recompute_weights ? spatial : fixed;
+        if(!iterate_local(field, w, p.sigma_s, iterations, s.recompute_weights, guide, normals,
+                          filter_progress, exec))
+          return false;
+      }
     }
     else
       filter_normals_global(field, p.sigma_s, p.sigma_c, s.lambda, guide, solver, normals, exec);

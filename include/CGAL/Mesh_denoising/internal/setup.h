@@ -35,11 +35,13 @@ constexpr Face_neighborhood default_neighborhood = Face_neighborhood::vertex;
 constexpr bool default_recompute_weights = true;
 constexpr bool default_prevent_face_inversions = false;
 constexpr unsigned max_iterations = 100000;
-// The guided method's own defaults (Zhang et al. 2015, as measured with the benchmark suite):
-// a radius neighbourhood of 2 sigma-bar, sigma_s 0.35 on the guidance, and, in the local scheme,
-// 20 normal iterations each followed by the vertex update.
-constexpr double guided_sigma_s = 0.35;
-constexpr unsigned guided_normal_iterations = 20;
+// The guided method's own defaults (Zhang et al. 2015), measured with the benchmark suite on the
+// public pairs (doc/results.md): a radius neighbourhood of 2 sigma-bar, sigma_s 0.28 on the
+// guidance, and, in the local scheme, 30 rounds of one normal iteration and 5 vertex iterations
+// (the reference code's 0.35, 20 and 10 smooth organic models more).
+constexpr double guided_sigma_s = 0.28;
+constexpr unsigned guided_normal_iterations = 30;
+constexpr unsigned guided_vertex_iterations = 5;
 constexpr double guided_radius_factor = 2.0; // the radius, in mean centroid distances
 
 struct Settings
@@ -103,7 +105,8 @@ Settings read_settings(const NamedParameters& np)
     "number_of_iterations");
   s.vertex_iterations = checked_count(
     choose_parameter(get_parameter(np, internal_np::number_of_vertex_iterations),
-                     default_vertex_iterations),
+                     guided && s.scheme == Scheme::local ? guided_vertex_iterations
+                                                         : default_vertex_iterations),
     "number_of_vertex_iterations");
   s.recompute_weights = choose_parameter(get_parameter(np, internal_np::recompute_weights),
                                          default_recompute_weights);
@@ -225,18 +228,13 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   if(!radius)
     f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
                                  need_sums ? &sums : nullptr, &f.centroids, &f.normals);
-  if(patch)
-  {
-    p.patches = make_patches(p.mesh,
-                             s.neighborhood == Face_neighborhood::vertex
-                               ? f.neighbors
-                               : face_neighbors(p.mesh, true, exec,
-                                                radius && need_sums ? &sums : nullptr,
-                                                &f.centroids, &f.normals),
-                             exec);
-  }
-  else if(radius && need_sums)
-    face_neighbors(p.mesh, false, exec, &sums, &f.centroids, &f.normals);
+  // N_II: the patches of the patch guidance, and where the radius search starts
+  Csr vertex_nb;
+  if(patch || radius)
+    vertex_nb = s.neighborhood == Face_neighborhood::vertex
+                  ? f.neighbors
+                  : face_neighbors(p.mesh, true, exec, radius && need_sums ? &sums : nullptr,
+                                   &f.centroids, &f.normals);
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
   p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(e);
   p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
@@ -248,8 +246,10 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
                                          : guided_radius_factor * e.mean_centroid_distance;
     // the global scheme's operator wants a symmetric pattern without the face itself
     const bool local = s.scheme == Scheme::local;
-    f.neighbors = radius_neighbors(p.mesh, f.centroids, p.radius, local, !local, exec);
+    f.neighbors = radius_neighbors(p.mesh, vertex_nb, f.centroids, p.radius, local, !local, exec);
   }
+  if(patch)
+    p.patches = make_patches(p.mesh, std::move(vertex_nb), exec);
   return p;
 }
 

@@ -71,13 +71,7 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
   if(iterations == 0 || nv == 0)
     return true;
-  Vec3 lo = x[0], hi = x[0];
-  for(const Vec3& p : x)
-  {
-    lo = Vec3{std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = Vec3{std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  const Vec3 o = 0.5 * (lo + hi);
+  const Vec3 o = bounding_box_center(x);
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
   std::vector<std::array<double, 7>> frame;
   resize_large(frame, nv);
