@@ -45,11 +45,19 @@ inline Patches make_patches(const Flat_mesh& m, Csr vertex_neighbors, const Exec
   p.edges = edge_neighbors_from(m, p.members, exec);
   p.interior = rows_by_pieces(p.members.rows(), exec, [&](std::size_t k, std::vector<Index>& out) {
     // the edges from a member to a later member; a face is a member if it shares a vertex with
-    // f_k (f_k too)
+    // f_k (f_k too). Written without branches, whether they count or not.
+    const std::array<Index, 3>& t = m.faces[k];
     auto of = [&](Index a) {
-      for(Index e = p.edges.begin(a); e < p.edges.end(a); ++e)
-        if(p.edges.items[e] > a && share_a_vertex(m.faces[k], m.faces[p.edges.items[e]]))
-          out.push_back(e);
+      const Index b = p.edges.begin(a), e = p.edges.end(a);
+      std::size_t size = out.size();
+      out.resize(size + (e - b));
+      for(Index q = b; q < e; ++q)
+      {
+        const Index f = p.edges.items[q];
+        out[size] = q;
+        size += (f > a) & share_a_vertex(t, m.faces[f]);
+      }
+      out.resize(size);
     };
     of(Index(k));
     for(Index q = p.members.begin(k); q < p.members.end(k); ++q)
@@ -94,14 +102,17 @@ inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     for(std::size_t a = begin; a < end; ++a)
       for(Index k = edges.begin(a); k < edges.end(a); ++k)
-        phi[k] = edges.items[k] > a ? std::sqrt(squared_length3(n[a] - n[edges.items[k]])) : 0.0f;
+      {
+        const float f = std::sqrt(squared_length3(n[a] - n[edges.items[k]]));
+        phi[k] = edges.items[k] > a ? f : 0.0f;
+      }
   });
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     // x, y, z of the members of a patch, each padded to a multiple of 4: on the stack for the
     // patches of up to 64 faces (all but those around vertices of very high valence)
     constexpr std::size_t stack_size = 64;
     alignas(16) float stack[3 * stack_size];
-    std::vector<float> heap;
+    std::vector<Float4> heap_groups; // 16-byte aligned, for larger patches
     for(std::size_t k = begin; k < end; ++k)
     {
       const Index* row = rows.items.data() + rows.begin(k);
@@ -110,56 +121,89 @@ inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
       float* soa = stack;
       if(padded > stack_size)
       {
-        heap.resize(3 * padded + 4);
-        soa = heap.data() + ((4 - (reinterpret_cast<std::uintptr_t>(heap.data()) / sizeof(float)) % 4) % 4);
+        heap_groups.resize(3 * padded / 4);
+        soa = reinterpret_cast<float*>(heap_groups.data());
       }
       float* sx = soa;
       float* sy = soa + padded;
       float* sz = soa + 2 * padded;
-      // the members' normals, and m_P = sum S_a n_a; the lanes past the last member repeat f_k
+      // the members' normals, and m_P = sum S_a n_a; the lanes past the last member repeat f_k.
+      // Four normals at a time are turned into their x, y and z lanes in registers and stored
+      // whole, so that the loads below read what whole stores wrote.
       Float4 m{};
-      for(std::size_t q = 0; q < padded; ++q)
+      bool unit = true; // all normals of unit length (no degenerate face)
+      for(std::size_t q = 0; q < padded; q += 4)
       {
-        const Index a = q == 0 || q >= count ? Index(k) : row[q - 1];
-        const Float4& v = n[a];
-        sx[q] = v[0];
-        sy[q] = v[1];
-        sz[q] = v[2];
-        if(q < count)
-          m += areas[a] * v;
+        Float4 v[4];
+        for(std::size_t l = 0; l < 4; ++l)
+        {
+          const std::size_t at = q + l;
+          const Index a = at == 0 || at >= count ? Index(k) : row[at - 1];
+          v[l] = n[a];
+          if(at < count)
+          {
+            m += areas[a] * v[l];
+            unit = unit && squared_length3(v[l]) > 0.5f;
+          }
+        }
+#if defined(CGAL_MESH_DENOISING_FUSED_RANGE_ROWS)
+        const __m128 t0 = _mm_unpacklo_ps(v[0], v[1]), t1 = _mm_unpackhi_ps(v[0], v[1]),
+                     t2 = _mm_unpacklo_ps(v[2], v[3]), t3 = _mm_unpackhi_ps(v[2], v[3]);
+        _mm_store_ps(sx + q, _mm_movelh_ps(t0, t2));
+        _mm_store_ps(sy + q, _mm_movehl_ps(t2, t0));
+        _mm_store_ps(sz + q, _mm_movelh_ps(t1, t3));
+#else
+        for(std::size_t l = 0; l < 4; ++l)
+        {
+          sx[q + l] = v[l][0];
+          sy[q + l] = v[l][1];
+          sz[q + l] = v[l][2];
+        }
+#endif
       }
       const float ml = squared_length3(m);
       mean[k] = ml > 0 ? (1.0f / std::sqrt(ml)) * m : n[k];
-      // D(P)^2, the largest squared distance between two normals of the patch: a group of four
-      // may hold members before a, and every value is that of some pair of members (or 0)
+      // D(P)^2, the largest squared distance between two normals of the patch: for unit normals
+      // 2 - 2 min n_a . n_b (within 4e-7, far below the differences of noisy normals). A group
+      // of four may hold members before a: every value is that of some pair of members (or 0).
       float d2 = 0;
 #if defined(__GNUC__)
-      Float4 widest{};
-      for(std::size_t a = 0; a + 1 < count; ++a)
+      if(unit)
       {
-        const Float4 ax = Float4{} + sx[a], ay = Float4{} + sy[a], az = Float4{} + sz[a];
-        for(std::size_t q = (a + 1) & ~std::size_t(3); q < padded; q += 4)
+        // four running minima, one per group position, so that the minima do not wait on
+        // each other
+        Float4 least[4];
+        for(Float4& l : least)
+          l = Float4{} + 1.0f;
+        for(std::size_t a = 0; a + 1 < count; ++a)
         {
-          Float4 x, y, z;
-          std::memcpy(&x, sx + q, sizeof x);
-          std::memcpy(&y, sy + q, sizeof y);
-          std::memcpy(&z, sz + q, sizeof z);
-          x -= ax;
-          y -= ay;
-          z -= az;
-          const Float4 l2 = x * x + y * y + z * z;
-          widest = l2 > widest ? l2 : widest;
+          const Float4 ax = Float4{} + sx[a], ay = Float4{} + sy[a], az = Float4{} + sz[a];
+          for(std::size_t q = (a + 1) & ~std::size_t(3); q < padded; q += 4)
+          {
+            Float4 x, y, z;
+            std::memcpy(&x, sx + q, sizeof x);
+            std::memcpy(&y, sy + q, sizeof y);
+            std::memcpy(&z, sz + q, sizeof z);
+            const Float4 d = x * ax + y * ay + z * az;
+            Float4& l = least[(q >> 2) & 3];
+            l = d < l ? d : l;
+          }
         }
+        for(int g = 1; g < 4; ++g)
+          least[0] = least[g] < least[0] ? least[g] : least[0];
+        d2 = std::max(0.0f, 2.0f - 2.0f * std::min(std::min(least[0][0], least[0][1]),
+                                                   std::min(least[0][2], least[0][3])));
       }
-      d2 = std::max(std::max(widest[0], widest[1]), std::max(widest[2], widest[3]));
-#else
-      for(std::size_t a = 0; a + 1 < count; ++a)
-        for(std::size_t b = a + 1; b < count; ++b)
-        {
-          const float dx = sx[a] - sx[b], dy = sy[a] - sy[b], dz = sz[a] - sz[b];
-          d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
-        }
+      else
 #endif
+      {
+        for(std::size_t a = 0; a + 1 < count; ++a)
+          for(std::size_t b = a + 1; b < count; ++b)
+          {
+            const float dx = sx[a] - sx[b], dy = sy[a] - sy[b], dz = sz[a] - sz[b];
+            d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
+          }
+      }
       float largest = 0, sum = 0; // R(P)
       for(Index q = patches.interior.begin(k); q < patches.interior.end(k); ++q)
       {
@@ -173,10 +217,17 @@ inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i)
     {
+      // without branches: which patch wins is as good as random
       Index best = Index(i);
+      float least = consistency[i];
       for(Index q = rows.begin(i); q < rows.end(i); ++q)
-        if(consistency[rows.items[q]] < consistency[best])
-          best = rows.items[q];
+      {
+        const Index k = rows.items[q];
+        const float h = consistency[k];
+        const bool better = h < least;
+        least = better ? h : least;
+        best = better ? k : best;
+      }
       guide[i] = mean[best];
     }
   });
@@ -184,15 +235,22 @@ inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
 
 // The areas in single precision, relative to their mean (1 where they are all zero), so that
 // sums of them stay far from the limits of floats at any model scale.
-inline std::vector<float> relative_areas(const std::vector<double>& areas)
+inline std::vector<float> relative_areas(const std::vector<double>& areas,
+                                         const Execution& exec = {})
 {
-  double mean = 0;
-  for(double a : areas)
-    mean += a;
-  mean /= double(std::max<std::size_t>(areas.size(), 1));
-  std::vector<float> r(areas.size());
-  for(std::size_t i = 0; i < areas.size(); ++i)
-    r[i] = mean > 0 && std::isfinite(1.0 / mean) ? float(areas[i] / mean) : 1.0f;
+  const double mean = sum_over_pieces(exec, areas.size(), [&](std::size_t b, std::size_t e) {
+                        std::array<double, 1> s{0.0};
+                        for(std::size_t i = b; i < e; ++i)
+                          s[0] += areas[i];
+                        return s;
+                      })[0] / double(std::max<std::size_t>(areas.size(), 1));
+  const bool usable = mean > 0 && std::isfinite(1.0 / mean);
+  std::vector<float> r;
+  resize_large(r, areas.size());
+  for_blocks(exec, areas.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      r[i] = usable ? float(areas[i] / mean) : 1.0f;
+  });
   return r;
 }
 
@@ -210,7 +268,7 @@ inline std::vector<Vec3> guidance_vectors(const Guide& g, const std::vector<Vec3
     n[i] = to_float4(normals[i]);
   std::vector<float> phi, consistency;
   std::vector<Float4> mean;
-  patch_guidance(*g.patches, n, relative_areas(areas), guide, phi, consistency, mean, exec);
+  patch_guidance(*g.patches, n, relative_areas(areas, exec), guide, phi, consistency, mean, exec);
   std::vector<Vec3> out(normals.size());
   for(std::size_t i = 0; i < normals.size(); ++i)
     out[i] = to_vec3(guide[i]);

@@ -224,27 +224,33 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
     for(Index k = vertex_nb.begin(i); k < vertex_nb.end(i); ++k)
       if(squared_length(centroids[vertex_nb.items[k]] - c) <= r2)
         row.push_back(vertex_nb.items[k]);
-    const std::size_t ring = row.size(); // the faces beyond N_II(i) come after
+    // the faces beyond N_II(i) come after; they are written without branches, whether they
+    // count or not (which is as good as random), and may repeat until the end
     expanded.clear();
     for(std::size_t q = 1; q < row.size(); ++q) // the row is the queue too
       for(Index v : m.faces[row[q]])
       {
-        if(v == t[0] || v == t[1] || v == t[2] ||
-           std::find(expanded.begin(), expanded.end(), v) != expanded.end())
+        bool seen = v == t[0] || v == t[1] || v == t[2];
+        for(Index u : expanded)
+          seen |= u == v;
+        if(seen)
           continue;
         expanded.push_back(v);
-        for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+        const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
+        std::size_t size = row.size();
+        row.resize(size + (e - b));
+        for(Index k = b; k < e; ++k)
         {
           const Index j = m.vertex_faces.items[k];
-          if(!share_a_vertex(t, m.faces[j]) && squared_length(centroids[j] - c) <= r2 &&
-             std::find(row.begin() + ring, row.end(), j) == row.end())
-            row.push_back(j);
+          row[size] = j;
+          size += (squared_length(centroids[j] - c) <= r2) & !share_a_vertex(t, m.faces[j]);
         }
+        row.resize(size);
       }
     if(include_self)
       row.push_back(Index(i));
     std::sort(row.begin() + 1, row.end());
-    out.insert(out.end(), row.begin() + 1, row.end());
+    out.insert(out.end(), row.begin() + 1, std::unique(row.begin() + 1, row.end()));
   });
   if(!symmetric)
     return n;
@@ -279,15 +285,19 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
 inline Csr edge_neighbors_from(const Flat_mesh& m, const Csr& vertex_nb, const Execution& exec = {})
 {
   return rows_by_pieces(m.number_of_faces(), exec, [&](std::size_t a, std::vector<Index>& out) {
-    for(Index k = vertex_nb.begin(a); k < vertex_nb.end(a); ++k)
+    const Index b = vertex_nb.begin(a), e = vertex_nb.end(a);
+    std::size_t size = out.size();
+    out.resize(size + (e - b));
+    for(Index k = b; k < e; ++k) // written without branches, whether they count or not
     {
       int shared = 0;
       for(Index u : m.faces[a])
         for(Index v : m.faces[vertex_nb.items[k]])
           shared += u == v;
-      if(shared >= 2)
-        out.push_back(vertex_nb.items[k]);
+      out[size] = vertex_nb.items[k];
+      size += shared >= 2;
     }
+    out.resize(size);
   });
 }
 

@@ -145,7 +145,7 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
   std::vector<float> phi, consistency; // scratch of the patch guidance
   std::vector<Float4> mean;
   const std::vector<float> areas =
-    guided && guide.kind == Guide_kind::patch ? relative_areas(field.areas) : std::vector<float>();
+    guided && guide.kind == Guide_kind::patch ? relative_areas(field.areas, exec) : std::vector<float>();
   const double inv = 1.0 / (2.0 * sigma_s * sigma_s); // may exceed the float range
   // where it does not, the range term is measured in single precision, fused with the sum
   const bool fused = inv < 1e30;
@@ -222,7 +222,8 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
 // The arrays of one round of the interleaved schedule, kept from round to round.
 struct Round_arrays
 {
-  std::vector<Float4> normals, centroids, guide, filtered, given;
+  std::vector<Float4> normals, centroids, guide, given;
+  std::vector<double> triangle_areas;
   std::vector<float> areas, phi, consistency; // areas relative to their mean
   std::vector<Float4> mean;
 };
@@ -239,10 +240,13 @@ inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const C
                          std::vector<Vec3>& out, const Execution& exec)
 {
   const std::size_t nf = m.number_of_faces();
-  resize_large(r.normals, nf);
-  resize_large(r.centroids, nf);
-  resize_large(r.filtered, nf);
-  std::vector<double> areas(nf);
+  if(r.normals.size() != nf)
+  {
+    resize_large(r.normals, nf);
+    resize_large(r.centroids, nf);
+    resize_large(r.triangle_areas, nf);
+  }
+  std::vector<double>& areas = r.triangle_areas;
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     for(std::size_t f = begin; f < end; ++f)
     {
@@ -255,7 +259,8 @@ inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const C
       r.centroids[f] = to_float4(one_third * (a + b + c) - origin);
     }
   });
-  r.areas = relative_areas(given_areas.empty() ? areas : given_areas);
+  if(given_areas.empty() || r.areas.size() != nf) // the caller's stay
+    r.areas = relative_areas(given_areas.empty() ? areas : given_areas, exec);
   const std::vector<Float4>* g = &r.normals;
   if(guide.kind == Guide_kind::patch)
   {
@@ -268,15 +273,18 @@ inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const C
     if(r.given.size() != nf)
     {
       resize_large(r.given, nf);
-      for(std::size_t f = 0; f < nf; ++f)
-        r.given[f] = to_float4((*guide.field)[f]);
+      for_blocks(exec, nf, [&](std::size_t b, std::size_t e) {
+        for(std::size_t f = b; f < e; ++f)
+          r.given[f] = to_float4((*guide.field)[f]);
+      });
     }
     g = &r.given;
   }
   // where 1 / 2 sigma^2 leaves the float range, any weight but that of an equal vector vanishes
   const float scale_c = float(-std::min(1e30, 1.0 / (2.0 * sigma_c * sigma_c)));
   const float scale_s = float(-std::min(1e30, 1.0 / (2.0 * sigma_s * sigma_s)));
-  resize_large(out, nf);
+  if(out.size() != nf)
+    resize_large(out, nf);
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i)
     {

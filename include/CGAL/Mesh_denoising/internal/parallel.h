@@ -17,6 +17,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -99,6 +100,26 @@ void for_blocks(const Execution& e, std::size_t n, const Body& body, std::size_t
 #endif
   if(n > 0)
     body(std::size_t(0), n);
+}
+
+// Runs body(begin, end) over fixed pieces of [0, n), in parallel, and adds up the sums it returns
+// (a std::array of doubles), piece after piece: the same bits whatever the number of threads.
+template <typename Body>
+auto sum_over_pieces(const Execution& exec, std::size_t n, const Body& body)
+{
+  using Sums = decltype(body(std::size_t(0), std::size_t(0)));
+  constexpr std::size_t piece = 4096;
+  const std::size_t pieces = (n + piece - 1) / piece;
+  std::vector<Sums> partial(pieces, Sums{});
+  for_blocks(exec, pieces, [&](std::size_t b0, std::size_t b1) {
+    for(std::size_t b = b0; b < b1; ++b)
+      partial[b] = body(b * piece, std::min(n, (b + 1) * piece));
+  }, 1);
+  Sums total{};
+  for(const Sums& s : partial)
+    for(std::size_t c = 0; c < total.size(); ++c)
+      total[c] += s[c];
+  return total;
 }
 
 // Resizes `v` to `n` items, all `value`, asking Linux for transparent huge pages first when the

@@ -62,16 +62,18 @@ inline void limit_steps(const Flat_mesh& m, const std::vector<Vec3>& x, std::vec
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
 // not change: each iteration then gathers one vector per incident face instead of a normal and
-// a centroid. o is the centre of the bounding box, so that the two terms stay of the size of
-// the mesh, not of its distance from the origin, and cancel no more than the direct form.
+// a centroid. o is the centre of the bounding box (or `origin`, a point near the mesh), so that
+// the two terms stay of the size of the mesh, not of its distance from the origin, and cancel no
+// more than the direct form.
 inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
                             unsigned iterations, std::vector<Vec3>& x, const Progress& progress,
-                            bool prevent_inversions = false, const Execution& exec = {})
+                            bool prevent_inversions = false, const Execution& exec = {},
+                            const Vec3* origin = nullptr)
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
   if(iterations == 0 || nv == 0)
     return true;
-  const Vec3 o = bounding_box_center(x);
+  const Vec3 o = origin ? *origin : bounding_box_center(x);
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
   std::vector<std::array<double, 7>> frame;
   resize_large(frame, nv);
