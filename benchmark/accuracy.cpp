@@ -206,7 +206,7 @@ Method guided(bool quick)
                             fmt(MDI::guided_radius_factor) + "*sigma interleave=yes",
                 [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::guidance(MD::Guidance::patch)); }};
   for(double ss : pick(quick, {0.3, 0.5}, {0.25, 0.3, 0.35, 0.45, 0.6}))
-    for(int K : pick(quick, {20}, {10, 20, 30, 40}))
+    for(int K : pick(quick, {20}, {10, 20, 30}))
       for(int T : pick(quick, {5}, {3, 5, 10}))
       {
         const auto np = MD::parameters::guidance(MD::Guidance::patch).sigma_s(ss)

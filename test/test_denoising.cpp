@@ -107,6 +107,8 @@ void check_noisy_pair(const std::string& name, const Mesh& noisy, const Mesh& tr
                  MD::Scheme::local, 0.4, 0.4);
   check_improves(name + " sigma_s=0.35 lambda=0.001", noisy, truth,
                  params::sigma_s(0.35).lambda(0.001), MD::Scheme::global, 0.4, 0.4);
+  check_improves(name + " guided defaults", noisy, truth, params::guidance(MD::Guidance::patch),
+                 MD::Scheme::local, 0.4, 0.4);
 }
 
 bool have_shared_data()

@@ -1,6 +1,7 @@
-// libFuzzer target: bytes -> the command-line tool's read-and-validate path -> both schemes on
-// the mesh, if it is small. Anything but a clean rejection (std::invalid_argument from the reader
-// or the library, std::runtime_error from a failed solve) or a finite result is a finding.
+// libFuzzer target: bytes -> the command-line tool's read-and-validate path -> both schemes, plain
+// and guided, on the mesh, if it is small. Anything but a clean rejection (std::invalid_argument
+// from the reader or the library, std::runtime_error from a failed solve) or a finite result is a
+// finding.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -71,12 +72,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if(num_faces(mesh) > 3000)
     return 0;
+  for(const auto guidance : {CGAL::Mesh_denoising::Guidance::none, CGAL::Mesh_denoising::Guidance::patch})
   for(const auto scheme : {CGAL::Mesh_denoising::Scheme::local, CGAL::Mesh_denoising::Scheme::global})
   {
     Mesh m = mesh;
     try
     {
-      CGAL::Mesh_denoising::denoise_mesh(m, params::scheme(scheme));
+      // the guided rounds, fewer than the defaults' 30: the same code, a quarter of the time
+      if(guidance == CGAL::Mesh_denoising::Guidance::patch)
+        CGAL::Mesh_denoising::denoise_mesh(m, params::scheme(scheme).guidance(guidance).number_of_iterations(8));
+      else
+        CGAL::Mesh_denoising::denoise_mesh(m, params::scheme(scheme));
     }
     catch(const std::invalid_argument&)
     {

@@ -17,8 +17,14 @@ namespace Mesh_denoising {
   Denoises `tm` by bilateral normal filtering (Zheng et al. 2011): filters the face normals with
   the local scheme (`filter_face_normals_local()`) or the global scheme
   (`filter_face_normals_global()`), then moves the vertices to fit them
-  (`update_vertex_positions()`). The connectivity does not change; open-boundary vertices and
-  constrained vertices do not move.
+  (`update_vertex_positions()`), or interleaves the two. The connectivity does not change;
+  open-boundary vertices and constrained vertices do not move.
+
+  `denoise_mesh(tm, parameters::guidance(Guidance::patch))` alone runs guided mesh normal
+  filtering (Zhang et al. 2015) with its own defaults, measured on the benchmark's public pairs:
+  30 rounds of one guided normal iteration and 5 vertex iterations, `sigma_s` 0.28, a radius
+  neighbourhood of twice the mean centroid distance. With `scheme(Scheme::global)` it is one
+  guided solve (`lambda` 0.01), then 10 vertex iterations.
 
   \tparam ConcurrencyTag as for `filter_face_normals_local()`
   \tparam TriangleMesh a model of `FaceListGraph` whose vertex point map is writable
@@ -31,6 +37,17 @@ namespace Mesh_denoising {
       \cgalParamDescription{which normal filter to run}
       \cgalParamType{`CGAL::Mesh_denoising::Scheme`}
       \cgalParamDefault{`Scheme::local`}
+    \cgalParamNEnd
+    \cgalParamNBegin{interleave_vertex_updates}
+      \cgalParamDescription{if `true`, each normal iteration (local scheme) or solve (global
+                            scheme), `number_of_iterations` of them, is followed by
+                            `number_of_vertex_iterations` vertex iterations, and the next one
+                            starts from the normals, centroids, areas and guidance of the moved
+                            mesh (Zhang et al. 2015); the neighbourhoods are those of the input.
+                            If `false`, the filter runs, then the vertex update.}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false`; with guidance in the local scheme, `true` (and 5 vertex
+                        iterations per round)}
     \cgalParamNEnd
     \cgalParamNBegin{face_normal_map}
       \cgalParamDescription{if given, receives the filtered face normals}

@@ -83,9 +83,12 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
 
   Filters the face normals of `tm` with the local, iterative scheme (Scheme I) of Zheng et al.:
   `number_of_iterations` Jacobi iterations of Eq. 6,
-  \f$ n_i \leftarrow \mathrm{normalize}\big(\sum_{j \in N(i)} S_j\, W_c(\|c_i-c_j\|)\, W_s(\|n_i-n_j\|)\, n_j\big) \f$,
-  with Gaussian weights \f$ W_c \f$ of width \f$ \sigma_c \f$ and \f$ W_s \f$ of width \f$ \sigma_s \f$.
-  The mesh is not modified; call `update_vertex_positions()` to move the vertices.
+  \f$ n_i \leftarrow \mathrm{normalize}\big(\sum_{j \in N(i)} S_j\, W_c(\|c_i-c_j\|)\, W_s(\|g_i-g_j\|)\, n_j\big) \f$,
+  with Gaussian weights \f$ W_c \f$ of width \f$ \sigma_c \f$ and \f$ W_s \f$ of width \f$ \sigma_s \f$,
+  where the guidance \f$ g \f$ is the normals themselves (\f$ g = n \f$, the default), a patch
+  guidance (Zhang et al., "Guided Mesh Normal Filtering", 2015) or a field the caller gives.
+  The mesh is not modified; call `update_vertex_positions()` to move the vertices, or
+  `denoise_mesh()`, which can also interleave the two.
 
   A face whose weights sum to zero keeps its normal. A degenerate face (zero area) has the zero
   vector as its input normal and takes the filtered normal of its neighbours, if it has any.
@@ -113,7 +116,7 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
                             features. Typical range 0.2 to 0.6.}
       \cgalParamType{`double`, positive}
       \cgalParamDefault{`automatic_sigmas(tm).sigma_s`, which grows with the noise of the input
-                        normals}
+                        normals; with guidance, 0.28}
     \cgalParamNEnd
     \cgalParamNBegin{sigma_c}
       \cgalParamDescription{width \f$ \sigma_c \f$ of the spatial Gaussian on the centroid distance
@@ -124,14 +127,48 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
     \cgalParamNBegin{number_of_iterations}
       \cgalParamDescription{number \f$ K \f$ of normal iterations}
       \cgalParamType{an integer from 0 to 100000}
-      \cgalParamDefault{5}
+      \cgalParamDefault{5; with guidance, 30}
     \cgalParamNEnd
     \cgalParamNBegin{face_neighborhood}
       \cgalParamDescription{the neighbourhood \f$ N(i) \f$: faces sharing an edge
                             (`Face_neighborhood::edge`, \f$ N_I \f$) or a vertex
-                            (`Face_neighborhood::vertex`, \f$ N_{II} \f$) with \f$ f_i \f$}
+                            (`Face_neighborhood::vertex`, \f$ N_{II} \f$) with \f$ f_i \f$, or
+                            \f$ f_i \f$ and the faces reachable from it across shared vertices
+                            through faces whose centroids lie within `neighborhood_radius` of
+                            \f$ c_i \f$ (`Face_neighborhood::radius`, Zhang et al. 2015; the
+                            global scheme leaves \f$ f_i \f$ out and makes it symmetric)}
       \cgalParamType{`CGAL::Mesh_denoising::Face_neighborhood`}
-      \cgalParamDefault{`Face_neighborhood::vertex`}
+      \cgalParamDefault{`Face_neighborhood::vertex`; with guidance, `Face_neighborhood::radius`}
+    \cgalParamNEnd
+    \cgalParamNBegin{neighborhood_radius}
+      \cgalParamDescription{the radius of `Face_neighborhood::radius`, in the units of the mesh;
+                            given with another neighbourhood, it is an error}
+      \cgalParamType{`double`, positive and finite}
+      \cgalParamDefault{twice the mean distance between the centroids of edge-adjacent faces}
+    \cgalParamNEnd
+    \cgalParamNBegin{guidance}
+      \cgalParamDescription{what the range Gaussian is evaluated on: the normals themselves
+                            (`Guidance::none`, the filter of Zheng et al.), or the patch guidance
+                            of Zhang et al. 2015 (`Guidance::patch`), measured again from the
+                            current normals before every iteration. Guidance separates the two
+                            sides of sharp edges far better than noisy normals do: use it for CAD
+                            models and strong noise. Given alone, it brings the guided method's
+                            own defaults for the parameters not given: `sigma_s` 0.28, the
+                            radius neighbourhood, 30 iterations (local scheme), and in
+                            `denoise_mesh()` interleaved vertex updates, 5 per iteration.}
+      \cgalParamType{`CGAL::Mesh_denoising::Guidance`}
+      \cgalParamDefault{`Guidance::none`}
+    \cgalParamNEnd
+    \cgalParamNBegin{guidance_normal_map}
+      \cgalParamDescription{a guidance field of the caller's (joint filtering): normals from a
+                            cleaner scan of the same part, its CAD model, or a learned predictor,
+                            kept through the iterations. Each vector is normalised. Brings the
+                            guided method's defaults, as `guidance`; cannot be given with
+                            `guidance(Guidance::patch)`.}
+      \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to a vector type with
+                     `x()`, `y()` and `z()`; no vector may be zero or have a NaN or infinite
+                     coordinate}
+      \cgalParamDefault{none}
     \cgalParamNEnd
     \cgalParamNBegin{recompute_weights}
       \cgalParamDescription{if `true`, the range weights are measured on the current normals at
@@ -169,8 +206,9 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
 
   \returns `false` if the callback cancelled the call, `true` otherwise.
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
-  \throws std::invalid_argument for a parameter out of range, a non-triangle face, or a
-          non-finite coordinate. Nothing is written then.
+  \throws std::invalid_argument for a parameter out of range, a non-triangle face, a
+          non-finite coordinate, or a guidance vector that is zero or not finite. Nothing is
+          written then.
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
@@ -201,7 +239,8 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
   \f$ [(1-\lambda) M^T A M + \lambda A]\, N = \lambda A N^0 \f$ with \f$ M = I - W \f$, solved for
   three right-hand sides; each row of the solution is then normalised. The mesh is not modified.
 
-  The weights are those of `filter_face_normals_local()`, measured on the input normals.
+  The weights are those of `filter_face_normals_local()`, measured on the input normals or, with
+  guidance, on the guidance of the input.
 
   \tparam SparseLinearSolver (through `sparse_linear_solver`) a model of
           `SparseLinearAlgebraWithFactorTraits_d`: `Matrix(n)` with `add_coef(i, j, v)`, `Vector(n)`
@@ -211,7 +250,8 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
           `linear_solver`, so an iterative solver can start from them.
 
   The other template parameters and all named parameters of `filter_face_normals_local()` apply,
-  except `number_of_iterations` and `recompute_weights`, which are ignored. In addition:
+  except `number_of_iterations` and `recompute_weights`, which are ignored (in `denoise_mesh()`,
+  with `interleave_vertex_updates`, `number_of_iterations` counts the solves). In addition:
 
   \cgalNamedParamsBegin
     \cgalParamNBegin{lambda}
