@@ -168,6 +168,26 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
   return m;
 }
 
+// The unit normal (zero for a degenerate face), the centroid and the area of face f at the
+// positions x.
+struct Face_geometry
+{
+  Vec3 normal, centroid;
+  double area;
+};
+
+inline Face_geometry face_geometry(const Flat_mesh& m, const std::vector<Vec3>& x, std::size_t f)
+{
+  const Vec3& a = x[m.faces[f][0]];
+  const Vec3& b = x[m.faces[f][1]];
+  const Vec3& c = x[m.faces[f][2]];
+  Face_geometry g{cross(b - a, c - a), one_third * (a + b + c), 0.0};
+  g.area = 0.5 * std::sqrt(squared_length(g.normal));
+  if(!normalize(g.normal))
+    g.normal = Vec3{};
+  return g;
+}
+
 inline void compute_face_normals_and_centroids(const Flat_mesh& m, const std::vector<Vec3>& x,
                                                std::vector<Vec3>& normals,
                                                std::vector<Vec3>& centroids,
@@ -180,19 +200,14 @@ inline void compute_face_normals_and_centroids(const Flat_mesh& m, const std::ve
   if(areas)
     resize_large(*areas, nf);
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
-  for(std::size_t f = begin; f < end; ++f)
-  {
-    const Vec3& a = x[m.faces[f][0]];
-    const Vec3& b = x[m.faces[f][1]];
-    const Vec3& c = x[m.faces[f][2]];
-    Vec3 n = cross(b - a, c - a);
-    if(areas)
-      (*areas)[f] = 0.5 * std::sqrt(squared_length(n));
-    if(!normalize(n))
-      n = Vec3{};
-    normals[f] = n;
-    centroids[f] = one_third * (a + b + c);
-  }
+    for(std::size_t f = begin; f < end; ++f)
+    {
+      const Face_geometry g = face_geometry(m, x, f);
+      normals[f] = g.normal;
+      centroids[f] = g.centroid;
+      if(areas)
+        (*areas)[f] = g.area;
+    }
   });
 }
 

@@ -45,19 +45,14 @@ inline Patches make_patches(const Flat_mesh& m, Csr vertex_neighbors, const Exec
   p.edges = edge_neighbors_from(m, p.members, exec);
   p.interior = rows_by_pieces(p.members.rows(), exec, [&](std::size_t k, std::vector<Index>& out) {
     // the edges from a member to a later member; a face is a member if it shares a vertex with
-    // f_k (f_k too). Written without branches, whether they count or not.
+    // f_k (f_k too)
     const std::array<Index, 3>& t = m.faces[k];
     auto of = [&](Index a) {
-      const Index b = p.edges.begin(a), e = p.edges.end(a);
-      std::size_t size = out.size();
-      out.resize(size + (e - b));
-      for(Index q = b; q < e; ++q)
-      {
-        const Index f = p.edges.items[q];
-        out[size] = q;
-        size += (f > a) & share_a_vertex(t, m.faces[f]);
-      }
-      out.resize(size);
+      append_where(out, p.edges.begin(a), p.edges.end(a), [](Index q) { return q; },
+                   [&](Index q) {
+                     const Index f = p.edges.items[q];
+                     return (f > a) & share_a_vertex(t, m.faces[f]);
+                   });
     };
     of(Index(k));
     for(Index q = p.members.begin(k); q < p.members.end(k); ++q)

@@ -194,6 +194,21 @@ Csr rows_by_pieces(std::size_t rows, const Execution& exec, const Append& append
   return n;
 }
 
+// Appends item(k) to `out` for the k in [b, e) where keep(k) holds, without branches: each item
+// is written, then kept or not by how far the end moves (for tests that are as good as random).
+template <typename Item, typename Keep>
+void append_where(std::vector<Index>& out, Index b, Index e, const Item& item, const Keep& keep)
+{
+  std::size_t size = out.size();
+  out.resize(size + (e - b));
+  for(Index k = b; k < e; ++k)
+  {
+    out[size] = item(k);
+    size += keep(k) ? 1 : 0;
+  }
+  out.resize(size);
+}
+
 // true if the triangles t and u share a vertex
 inline bool share_a_vertex(const std::array<Index, 3>& t, const std::array<Index, 3>& u)
 {
@@ -236,16 +251,11 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
         if(seen)
           continue;
         expanded.push_back(v);
-        const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
-        std::size_t size = row.size();
-        row.resize(size + (e - b));
-        for(Index k = b; k < e; ++k)
-        {
-          const Index j = m.vertex_faces.items[k];
-          row[size] = j;
-          size += (squared_length(centroids[j] - c) <= r2) & !share_a_vertex(t, m.faces[j]);
-        }
-        row.resize(size);
+        const auto face = [&](Index k) { return m.vertex_faces.items[k]; };
+        append_where(row, m.vertex_faces.begin(v), m.vertex_faces.end(v), face, [&](Index k) {
+          const Index j = face(k);
+          return (squared_length(centroids[j] - c) <= r2) & !share_a_vertex(t, m.faces[j]);
+        });
       }
     if(include_self)
       row.push_back(Index(i));
@@ -285,19 +295,14 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
 inline Csr edge_neighbors_from(const Flat_mesh& m, const Csr& vertex_nb, const Execution& exec = {})
 {
   return rows_by_pieces(m.number_of_faces(), exec, [&](std::size_t a, std::vector<Index>& out) {
-    const Index b = vertex_nb.begin(a), e = vertex_nb.end(a);
-    std::size_t size = out.size();
-    out.resize(size + (e - b));
-    for(Index k = b; k < e; ++k) // written without branches, whether they count or not
-    {
+    const auto face = [&](Index k) { return vertex_nb.items[k]; };
+    append_where(out, vertex_nb.begin(a), vertex_nb.end(a), face, [&](Index k) {
       int shared = 0;
       for(Index u : m.faces[a])
-        for(Index v : m.faces[vertex_nb.items[k]])
+        for(Index v : m.faces[face(k)])
           shared += u == v;
-      out[size] = vertex_nb.items[k];
-      size += shared >= 2;
-    }
-    out.resize(size);
+      return shared >= 2;
+    });
   });
 }
 

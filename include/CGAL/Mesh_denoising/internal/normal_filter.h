@@ -250,13 +250,10 @@ inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const C
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     for(std::size_t f = begin; f < end; ++f)
     {
-      const Vec3& a = x[m.faces[f][0]];
-      const Vec3& b = x[m.faces[f][1]];
-      const Vec3& c = x[m.faces[f][2]];
-      Vec3 n = cross(b - a, c - a);
-      areas[f] = 0.5 * std::sqrt(squared_length(n));
-      r.normals[f] = normalize(n) ? to_float4(n) : Float4{};
-      r.centroids[f] = to_float4(one_third * (a + b + c) - origin);
+      const Face_geometry g = face_geometry(m, x, f);
+      areas[f] = g.area;
+      r.normals[f] = to_float4(g.normal);
+      r.centroids[f] = to_float4(g.centroid - origin);
     }
   });
   if(given_areas.empty() || r.areas.size() != nf) // the caller's stay
