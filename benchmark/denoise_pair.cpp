@@ -80,18 +80,21 @@ int main(int argc, char** argv)
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
   const bool guided = guidance != "none";
-  if(!guided && sigma_s <= 0)
-    sigma_s = MD::automatic_sigmas(noisy).sigma_s;
-  if(guided && !sigma_given)
-    sigma_s = MD::internal::guided_sigma_s;
-  if(guided && !k_given)
-    K = MD::internal::guided_normal_iterations;
-  if(guided && !t_given && scheme == "local")
-    T = MD::internal::guided_vertex_iterations;
-  if(guided && !nb_given)
-    neighborhood = "radius";
+  // the library's own defaults for the method chosen, for what is not given
+  const MD::internal::Settings d = MD::internal::read_settings(
+    MD::parameters::guidance(guided ? MD::Guidance::patch : MD::Guidance::none)
+      .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local));
+  if(!(sigma_given && sigma_s > 0))
+    sigma_s = d.sigma_s > 0 ? d.sigma_s : MD::automatic_sigmas(noisy).sigma_s;
+  if(!k_given)
+    K = int(d.normal_iterations);
+  if(!t_given)
+    T = int(d.vertex_iterations);
+  if(!nb_given)
+    neighborhood = d.neighborhood == MD::Face_neighborhood::radius ? "radius"
+                   : d.neighborhood == MD::Face_neighborhood::edge ? "edge" : "vertex";
   if(interleave < 0)
-    interleave = guided && scheme == "local" ? 1 : 0;
+    interleave = d.interleave ? 1 : 0;
   std::vector<Kernel::Vector_3> oracle;
   for(auto f : faces(clean))
   {

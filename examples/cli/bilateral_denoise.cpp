@@ -20,10 +20,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <initializer_list>
 #include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -110,6 +112,23 @@ double parse_double(const std::string& flag, const std::string& s)
   return v;
 }
 
+// The value of `choices` named `s`; otherwise a usage error that lists the names.
+template <typename T>
+T parse_choice(const std::string& flag, const std::string& s,
+               std::initializer_list<std::pair<const char*, T>> choices)
+{
+  std::string names; // "a, b or c"
+  std::size_t k = 0;
+  for(const auto& c : choices)
+  {
+    if(s == c.first)
+      return c.second;
+    names += std::string(k == 0 ? "" : (k + 1 == choices.size() ? " or " : ", ")) + c.first;
+    ++k;
+  }
+  throw Usage_error(flag + " expects " + names + ", got '" + s + "'");
+}
+
 long parse_long(const std::string& flag, const std::string& s)
 {
   char* end = nullptr;
@@ -176,32 +195,21 @@ std::optional<Options> parse(int argc, char** argv)
     if(a == "-h" || a == "--help")
       return std::nullopt;
     else if(a == "--scheme")
-    {
-      const std::string v = value();
-      if(v == "local") o.scheme = MD::Scheme::local;
-      else if(v == "global") o.scheme = MD::Scheme::global;
-      else throw Usage_error("--scheme expects local or global, got '" + v + "'");
-    }
+      o.scheme = parse_choice<MD::Scheme>(
+        a, value(), {{"local", MD::Scheme::local}, {"global", MD::Scheme::global}});
     else if(a == "--sigma-s") o.sigma_s = parse_double(a, value());
     else if(a == "--sigma-c") o.sigma_c = parse_double(a, value());
     else if(a == "--normal-iterations") o.normal_iterations = parse_long(a, value());
     else if(a == "--vertex-iterations") o.vertex_iterations = parse_long(a, value());
     else if(a == "--lambda") o.lambda = parse_double(a, value());
     else if(a == "--neighborhood")
-    {
-      const std::string v = value();
-      if(v == "vertex") o.neighborhood = MD::Face_neighborhood::vertex;
-      else if(v == "edge") o.neighborhood = MD::Face_neighborhood::edge;
-      else if(v == "radius") o.neighborhood = MD::Face_neighborhood::radius;
-      else throw Usage_error("--neighborhood expects vertex, edge or radius, got '" + v + "'");
-    }
+      o.neighborhood = parse_choice<MD::Face_neighborhood>(
+        a, value(), {{"vertex", MD::Face_neighborhood::vertex},
+                     {"edge", MD::Face_neighborhood::edge},
+                     {"radius", MD::Face_neighborhood::radius}});
     else if(a == "--guidance")
-    {
-      const std::string v = value();
-      if(v == "none") o.guidance = MD::Guidance::none;
-      else if(v == "patch") o.guidance = MD::Guidance::patch;
-      else throw Usage_error("--guidance expects none or patch, got '" + v + "'");
-    }
+      o.guidance = parse_choice<MD::Guidance>(
+        a, value(), {{"none", MD::Guidance::none}, {"patch", MD::Guidance::patch}});
     else if(a == "--radius") o.radius = parse_double(a, value());
     else if(a == "--interleave") o.interleave = true;
     else if(a == "--no-interleave") o.interleave = false;

@@ -157,6 +157,17 @@ inline float squared_length3(const Float4& a) { return a[0] * a[0] + a[1] * a[1]
 
 #if defined(__GNUC__) && defined(__SSE2__)
 #define CGAL_MESH_DENOISING_FUSED_RANGE_ROWS 1
+// The squared lengths of four differences, one per lane, from one transpose.
+inline __m128 squared_lengths4(__m128 d0, __m128 d1, __m128 d2, __m128 d3)
+{
+  const __m128 s0 = _mm_mul_ps(d0, d0), s1 = _mm_mul_ps(d1, d1), s2 = _mm_mul_ps(d2, d2),
+               s3 = _mm_mul_ps(d3, d3);
+  const __m128 t0 = _mm_unpacklo_ps(s0, s1), t1 = _mm_unpackhi_ps(s0, s1),
+               t2 = _mm_unpacklo_ps(s2, s3), t3 = _mm_unpackhi_ps(s2, s3);
+  return _mm_add_ps(_mm_add_ps(_mm_movelh_ps(t0, t2), _mm_movehl_ps(t2, t0)),
+                    _mm_movelh_ps(t1, t3));
+}
+
 // sum_k w[k] e^(scale |g_i - g_j|^2) n_j over the items k in [b, e) of a row i with neighbours
 // j = items[k], scale <= 0 (a float, finite): the bilateral sum of Scheme I with the range term
 // measured on the spot, on the guidance g = `guide` (Guided) or on the normals n themselves
@@ -197,12 +208,7 @@ inline Float4 fused_range_sum(const Float4* guide, const Float4* normals, const 
       d2 = _mm_sub_ps(n2, ci);
       d3 = _mm_sub_ps(n3, ci);
     }
-    const __m128 s0 = _mm_mul_ps(d0, d0), s1 = _mm_mul_ps(d1, d1), s2 = _mm_mul_ps(d2, d2),
-                 s3 = _mm_mul_ps(d3, d3);
-    const __m128 t0 = _mm_unpacklo_ps(s0, s1), t1 = _mm_unpackhi_ps(s0, s1),
-                 t2 = _mm_unpacklo_ps(s2, s3), t3 = _mm_unpackhi_ps(s2, s3);
-    const __m128 l2 = _mm_add_ps(_mm_add_ps(_mm_movelh_ps(t0, t2), _mm_movehl_ps(t2, t0)),
-                                 _mm_movelh_ps(t1, t3));
+    const __m128 l2 = squared_lengths4(d0, d1, d2, d3);
     const __m128 ex = exp_nonpositive_lanes<Float4, Uint4>(_mm_mul_ps(l2, _mm_set1_ps(scale)));
     // the weights of the group's items, zero in the lanes past the row's end (read from the
     // next row, but for the array's last items)
@@ -237,26 +243,16 @@ inline Float4 fused_bilateral_sum(const Float4* centroids, const Float4* guide,
 #if defined(CGAL_MESH_DENOISING_FUSED_RANGE_ROWS)
   const __m128 ci = centroids[i], gi = guide[i];
   __m128 sum = _mm_setzero_ps();
-  // the squared lengths of four differences, one per lane
-  auto lengths = [](__m128 d0, __m128 d1, __m128 d2, __m128 d3) {
-    d0 = _mm_mul_ps(d0, d0);
-    d1 = _mm_mul_ps(d1, d1);
-    d2 = _mm_mul_ps(d2, d2);
-    d3 = _mm_mul_ps(d3, d3);
-    const __m128 t0 = _mm_unpacklo_ps(d0, d1), t1 = _mm_unpackhi_ps(d0, d1),
-                 t2 = _mm_unpacklo_ps(d2, d3), t3 = _mm_unpackhi_ps(d2, d3);
-    return _mm_add_ps(_mm_add_ps(_mm_movelh_ps(t0, t2), _mm_movehl_ps(t2, t0)),
-                      _mm_movelh_ps(t1, t3));
-  };
   for(Index k = b; k < e; k += 4)
   {
     const Index left = e - k; // >= 1
     const Index j0 = items[k], j1 = items[k + (left > 1 ? 1 : 0)],
                 j2 = items[k + (left > 2 ? 2 : 0)], j3 = items[k + (left > 3 ? 3 : 0)];
-    const __m128 lc = lengths(_mm_sub_ps(centroids[j0], ci), _mm_sub_ps(centroids[j1], ci),
-                              _mm_sub_ps(centroids[j2], ci), _mm_sub_ps(centroids[j3], ci));
-    const __m128 lg = lengths(_mm_sub_ps(guide[j0], gi), _mm_sub_ps(guide[j1], gi),
-                              _mm_sub_ps(guide[j2], gi), _mm_sub_ps(guide[j3], gi));
+    const __m128 lc =
+      squared_lengths4(_mm_sub_ps(centroids[j0], ci), _mm_sub_ps(centroids[j1], ci),
+                       _mm_sub_ps(centroids[j2], ci), _mm_sub_ps(centroids[j3], ci));
+    const __m128 lg = squared_lengths4(_mm_sub_ps(guide[j0], gi), _mm_sub_ps(guide[j1], gi),
+                                       _mm_sub_ps(guide[j2], gi), _mm_sub_ps(guide[j3], gi));
     const __m128 x = _mm_add_ps(_mm_mul_ps(lc, _mm_set1_ps(scale_c)),
                                 _mm_mul_ps(lg, _mm_set1_ps(scale_s)));
     // lanes past the row's end get no weight

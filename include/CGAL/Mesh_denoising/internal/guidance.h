@@ -61,6 +61,25 @@ inline Patches make_patches(const Flat_mesh& m, Csr vertex_neighbors, const Exec
   return p;
 }
 
+// `v` in single precision, padded to 16 bytes, into `out`.
+inline void to_float4s(const std::vector<Vec3>& v, std::vector<Float4>& out, const Execution& exec)
+{
+  if(out.size() != v.size())
+    resize_large(out, v.size());
+  for_blocks(exec, v.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      out[i] = to_float4(v[i]);
+  });
+}
+
+// The arrays patch_guidance works in, kept from one call to the next.
+struct Patch_scratch
+{
+  std::vector<float> phi;         // per edge slot: |n_a - n_b|, from the lower face
+  std::vector<float> consistency; // per patch: H
+  std::vector<Float4> mean;       // per patch: its area-weighted mean normal
+};
+
 struct Guide
 {
   Guide_kind kind = Guide_kind::normals;
@@ -75,15 +94,16 @@ struct Guide
 // spread over many edges (noise) rather than concentrated on one (a sharp edge inside it). Face i
 // takes g_i = normalize(sum_{a in P_k} S_a n_a) for the k in {i} u N_II(i) of least H(P_k), the
 // first of them in that order (i, then increasing index) on a tie, so that the result does not
-// depend on the threads. The areas may have any common scale (relative_areas). `phi`,
-// `consistency` and `mean` are scratch.
+// depend on the threads. The areas may have any common scale (relative_areas).
 inline void patch_guidance(const Patches& patches, const std::vector<Float4>& n,
                            const std::vector<float>& areas, std::vector<Float4>& guide,
-                           std::vector<float>& phi, std::vector<float>& consistency,
-                           std::vector<Float4>& mean, const Execution& exec)
+                           Patch_scratch& scratch, const Execution& exec)
 {
   const Csr& rows = patches.members;
   const Csr& edges = patches.edges;
+  std::vector<float>& phi = scratch.phi;
+  std::vector<float>& consistency = scratch.consistency;
+  std::vector<Float4>& mean = scratch.mean;
   const std::size_t nf = rows.rows();
   if(phi.size() != edges.items.size())
     resize_large(phi, edges.items.size());
@@ -258,15 +278,15 @@ inline std::vector<Vec3> guidance_vectors(const Guide& g, const std::vector<Vec3
     return normals;
   if(g.kind == Guide_kind::field)
     return *g.field;
-  std::vector<Float4> n(normals.size()), guide;
-  for(std::size_t i = 0; i < normals.size(); ++i)
-    n[i] = to_float4(normals[i]);
-  std::vector<float> phi, consistency;
-  std::vector<Float4> mean;
-  patch_guidance(*g.patches, n, relative_areas(areas, exec), guide, phi, consistency, mean, exec);
+  std::vector<Float4> n, guide;
+  to_float4s(normals, n, exec);
+  Patch_scratch scratch;
+  patch_guidance(*g.patches, n, relative_areas(areas, exec), guide, scratch, exec);
   std::vector<Vec3> out(normals.size());
-  for(std::size_t i = 0; i < normals.size(); ++i)
-    out[i] = to_vec3(guide[i]);
+  for_blocks(exec, out.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      out[i] = to_vec3(guide[i]);
+  });
   return out;
 }
 

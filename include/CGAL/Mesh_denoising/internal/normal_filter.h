@@ -126,24 +126,13 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
   const Csr& nb = field.neighbors;
   const std::size_t n = nb.rows();
   std::vector<Float4> cur, next, g;
-  resize_large(cur, n);
+  to_float4s(field.normals, cur, exec);
   resize_large(next, n);
-  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
-    for(std::size_t i = b; i < e; ++i)
-      cur[i] = to_float4(field.normals[i]);
-  });
   // the guidance, where it is not the current normals and the range term is measured here
   const bool guided = recompute_weights && guide.kind != Guide_kind::normals;
   if(guided && guide.kind == Guide_kind::field)
-  {
-    resize_large(g, n);
-    for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
-      for(std::size_t i = b; i < e; ++i)
-        g[i] = to_float4((*guide.field)[i]);
-    });
-  }
-  std::vector<float> phi, consistency; // scratch of the patch guidance
-  std::vector<Float4> mean;
+    to_float4s(*guide.field, g, exec);
+  Patch_scratch scratch;
   const std::vector<float> areas =
     guided && guide.kind == Guide_kind::patch ? relative_areas(field.areas, exec) : std::vector<float>();
   const double inv = 1.0 / (2.0 * sigma_s * sigma_s); // may exceed the float range
@@ -163,7 +152,7 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
   for(unsigned it = 0; it < iterations; ++it)
   {
     if(guided && guide.kind == Guide_kind::patch)
-      patch_guidance(*guide.patches, cur, areas, g, phi, consistency, mean, exec);
+      patch_guidance(*guide.patches, cur, areas, g, scratch, exec);
     const std::vector<Float4>& range = guided ? g : cur;
     for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
 #if defined(CGAL_MESH_DENOISING_FUSED_RANGE_ROWS)
@@ -224,19 +213,19 @@ struct Round_arrays
 {
   std::vector<Float4> normals, centroids, guide, given;
   std::vector<double> triangle_areas;
-  std::vector<float> areas, phi, consistency; // areas relative to their mean
-  std::vector<Float4> mean;
+  std::vector<float> areas; // relative to their mean
+  Patch_scratch scratch;
 };
 
 // One iteration of the filter on the mesh with positions `x`, for a round of the interleaved
-// schedule: the normals, centroids and areas (the caller's `given_areas` if not empty) of the
+// schedule: the normals, centroids and areas (the caller's `given_areas` if not null) of the
 // moved mesh, its guidance, then n_i <- normalize(sum_j S_j W_c W_s(|g_i - g_j|) n_j) with the
 // whole weights measured on the spot (fused_bilateral_sum), all in single precision; the
 // centroids as offsets from `origin`. A face whose weights sum to zero keeps its normal. The
 // result, normalised again in double precision, goes to `out`.
 inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const Csr& nb,
                          const Guide& guide, double sigma_s, double sigma_c, const Vec3& origin,
-                         const std::vector<double>& given_areas, Round_arrays& r,
+                         const std::vector<double>* given_areas, Round_arrays& r,
                          std::vector<Vec3>& out, const Execution& exec)
 {
   const std::size_t nf = m.number_of_faces();
@@ -256,25 +245,18 @@ inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const C
       r.centroids[f] = to_float4(g.centroid - origin);
     }
   });
-  if(given_areas.empty() || r.areas.size() != nf) // the caller's stay
-    r.areas = relative_areas(given_areas.empty() ? areas : given_areas, exec);
+  if(!given_areas || r.areas.size() != nf) // the caller's stay
+    r.areas = relative_areas(given_areas ? *given_areas : areas, exec);
   const std::vector<Float4>* g = &r.normals;
   if(guide.kind == Guide_kind::patch)
   {
-    patch_guidance(*guide.patches, r.normals, r.areas, r.guide, r.phi, r.consistency, r.mean,
-                   exec);
+    patch_guidance(*guide.patches, r.normals, r.areas, r.guide, r.scratch, exec);
     g = &r.guide;
   }
   else if(guide.kind == Guide_kind::field)
   {
-    if(r.given.size() != nf)
-    {
-      resize_large(r.given, nf);
-      for_blocks(exec, nf, [&](std::size_t b, std::size_t e) {
-        for(std::size_t f = b; f < e; ++f)
-          r.given[f] = to_float4((*guide.field)[f]);
-      });
-    }
+    if(r.given.size() != nf) // it stays through the rounds
+      to_float4s(*guide.field, r.given, exec);
     g = &r.given;
   }
   // where 1 / 2 sigma^2 leaves the float range, any weight but that of an equal vector vanishes

@@ -58,7 +58,7 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
       {
         // one iteration, its whole weights measured on the moved mesh at once
         filter_round(p.mesh, x, field.neighbors, guide, p.sigma_s, p.sigma_c, origin,
-                     p.given_areas ? field.areas : std::vector<double>(), round, normals, exec);
+                     p.given_areas ? &field.areas : nullptr, round, normals, exec);
         if(!filter_progress(1.0))
           return false;
       }
