@@ -5,7 +5,9 @@
 //            [--grid quick|full] --out DIR
 //
 // DIR/table.csv gets two rows per method: its defaults, and the grid point of least E_v (re-run
-// alone, so that its time is that of one plain run). DIR/grid.csv gets every grid point.
+// alone, so that its time is that of one plain run); and, for the three methods of this package,
+// a third: the defaults with repair_fold_overs(false) (setting "defaults-keep-fold-overs").
+// DIR/grid.csv gets every grid point.
 #include "baselines.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -69,7 +71,7 @@ struct Context
 struct Scores
 {
   double ev = 0, msae = 0, angle = 0, hausdorff = 0, time = 0;
-  std::size_t flips = 0;
+  std::size_t flips = 0, folded = 0;
 };
 
 Scores score(const Context& c, const Mesh& m, double time, bool with_hausdorff)
@@ -80,6 +82,7 @@ Scores score(const Context& c, const Mesh& m, double time, bool with_hausdorff)
   s.msae = ne.msae;
   s.angle = ne.mean_angle;
   s.flips = ne.flipped;
+  s.folded = MD::count_folded_faces(m);
   s.time = time;
   if(with_hausdorff)
     s.hausdorff = MD::Hausdorff_distance(m, c.clean);
@@ -105,7 +108,7 @@ void append_row(const std::string& path, const std::string& header, const std::s
 }
 
 const char* table_header =
-  "case,model,noise,faces,method,setting,E_v,E_v_over_mel,MSAE,mean_angle_deg,flipped,"
+  "case,model,noise,faces,method,setting,E_v,E_v_over_mel,MSAE,mean_angle_deg,flipped,folded,"
   "hausdorff_over_mel,time_s,parameters";
 
 void write_table_row(const std::string& dir, const Context& c, const Config& cfg,
@@ -114,7 +117,7 @@ void write_table_row(const std::string& dir, const Context& c, const Config& cfg
   std::ostringstream row;
   row << c.label << "," << c.model << "," << c.noise << "," << num_faces(c.noisy) << ","
       << cfg.method << "," << setting << "," << s.ev << "," << s.ev / c.mel << "," << s.msae << ","
-      << s.angle << "," << s.flips << "," << s.hausdorff / c.mel << "," << s.time << ",\""
+      << s.angle << "," << s.flips << "," << s.folded << "," << s.hausdorff / c.mel << "," << s.time << ",\""
       << cfg.params << "\"";
   append_row(dir + "/table.csv", table_header, row.str());
 }
@@ -237,7 +240,7 @@ Method unf(bool quick)
     return [=](Mesh& x) {
       on_flat(x, vnb, [&](MDI::Problem& p, std::vector<MDI::Vec3>& pts) {
         const std::vector<MDI::Vec3> n = baselines::unf_normals(p.field, thr, unsigned(K));
-        MDI::update_vertices(p.mesh, n, unsigned(T), pts, MDI::Progress{});
+        MDI::update_vertices(p.mesh, n, MDI::Vertex_update{unsigned(T)}, pts, MDI::Progress{});
       });
     };
   };
@@ -386,6 +389,18 @@ int main(int argc, char** argv)
                   c.label.c_str(), m.defaults.method.c_str(), input.ev / c.mel, d.ev / c.mel,
                   b.ev / c.mel, best_cfg->params.c_str(), m.grid.size(), seconds(t_method));
     }
+    // the same defaults without the fold-over repair
+    for(const Config& cfg :
+        {Config{"Scheme I", "defaults, repair_fold_overs=false",
+                [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::repair_fold_overs(false)); }},
+         Config{"Scheme II", "defaults, repair_fold_overs=false",
+                [](Mesh& x) {
+                  MD::denoise_mesh(x, MD::parameters::scheme(MD::Scheme::global).repair_fold_overs(false));
+                }},
+         Config{"Guided", "defaults, repair_fold_overs=false", [](Mesh& x) {
+                  MD::denoise_mesh(x, MD::parameters::guidance(MD::Guidance::patch).repair_fold_overs(false));
+                }}})
+      write_table_row(out, c, cfg, "defaults-keep-fold-overs", run_config(c, cfg, false));
     std::printf("%-28s done in %.1f s\n", c.label.c_str(), seconds(t_all));
     return 0;
   }

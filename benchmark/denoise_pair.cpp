@@ -4,6 +4,7 @@
 //                [--recompute-weights | --fixed-weights] [--prevent-inversions]
 //                [--solver cg|eigen-cg|ldlt] [--repeat N] [--guidance none|patch|oracle]
 //                [--neighborhood vertex|edge|radius] [--radius R] [--interleave 0|1]
+//                [--keep-fold-overs] [--write OUT]
 //   Without --guidance, the plain filter with the options given; with --guidance patch, the
 //   guided method's defaults for what is not given; oracle: the clean mesh's normals as the
 //   guidance field (guidance_normal_map), with the guided defaults.
@@ -55,10 +56,10 @@ int main(int argc, char** argv)
   double sigma_s = 0, lambda = MD::internal::default_lambda; // sigma_s 0: automatic
   int K = MD::internal::default_normal_iterations, T = MD::internal::default_vertex_iterations;
   int repeat = 1, interleave = -1; // -1: the default
-  std::string guidance = "none";
+  std::string guidance = "none", output;
   double radius = 0;
   bool k_given = false, t_given = false, sigma_given = false, nb_given = false;
-  bool recompute = MD::internal::default_recompute_weights, prevent = false;
+  bool recompute = MD::internal::default_recompute_weights, prevent = false, repair = true;
   for(int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -75,6 +76,8 @@ int main(int argc, char** argv)
     else if(a == "--recompute-weights") recompute = true;
     else if(a == "--fixed-weights") recompute = false;
     else if(a == "--prevent-inversions") prevent = true;
+    else if(a == "--keep-fold-overs") repair = false;
+    else if(a == "--write") output = next();
     else if(a == "--solver") solver = next();
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
@@ -112,6 +115,7 @@ int main(int argc, char** argv)
                     .lambda(lambda)
                     .recompute_weights(recompute)
                     .prevent_face_inversions(prevent)
+                    .repair_fold_overs(repair)
                     .face_neighborhood(nb)
                     .interleave_vertex_updates(interleave == 1)
                     .guidance(guidance == "patch" ? MD::Guidance::patch : MD::Guidance::none)
@@ -143,15 +147,20 @@ int main(int argc, char** argv)
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   }
   std::sort(times.begin(), times.end());
+  if(!output.empty() && !CGAL::IO::write_polygon_mesh(output, m, CGAL::parameters::stream_precision(17)))
+  {
+    std::fprintf(stderr, "cannot write %s\n", output.c_str());
+    return 1;
+  }
   const double mel = MD::mean_edge_length(clean);
   const MD::Normal_error before = MD::normal_error<Kernel>(noisy, clean);
   const MD::Normal_error after = MD::normal_error<Kernel>(m, clean);
-  std::printf("%s faces=%zu scheme=%s solver=%s guidance=%s interleave=%d sigma_s=%g K=%d T=%d lambda=%g nb=%s recompute=%d prevent=%d: "
-              "E_v/mel %.4f -> %.4f, MSAE %.5f -> %.5f, angle %.2f -> %.2f deg, flips %zu -> %zu, "
+  std::printf("%s faces=%zu scheme=%s solver=%s guidance=%s interleave=%d sigma_s=%g K=%d T=%d lambda=%g nb=%s recompute=%d prevent=%d repair=%d: "
+              "E_v/mel %.4f -> %.4f, MSAE %.5f -> %.5f, angle %.2f -> %.2f deg, flips %zu -> %zu, folded %zu -> %zu, "
               "time %.3f s\n",
               argv[1], num_faces(m), scheme.c_str(), solver.c_str(), guidance.c_str(), interleave, sigma_s, K, T, lambda,
-              neighborhood.c_str(), int(recompute), int(prevent), MD::vertex_error<Kernel>(noisy, clean) / mel,
+              neighborhood.c_str(), int(recompute), int(prevent), int(repair), MD::vertex_error<Kernel>(noisy, clean) / mel,
               MD::vertex_error<Kernel>(m, clean) / mel, before.msae, after.msae, before.mean_angle,
-              after.mean_angle, before.flipped, after.flipped, times[times.size() / 2]);
+              after.mean_angle, before.flipped, after.flipped, MD::count_folded_faces(noisy), MD::count_folded_faces(m), times[times.size() / 2]);
   return 0;
 }

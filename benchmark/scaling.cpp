@@ -2,13 +2,14 @@
 // the peak memory is this run's own):
 //
 //   scaling MESH [--subdivide N] [--scheme local|global|guided] [--repeat R] [--label NAME]
-//           [--threads T] [--fixed-weights 0|1]
+//           [--threads T] [--fixed-weights 0|1] [--repair-fold-overs 0|1]
 //
 // The mesh is Loop-subdivided N times, perturbed with seeded Gaussian noise (0.2 x mean edge
 // length, seed 1), then denoised with the vertex neighbourhood, sigma_s = 0.35, 20 normal
 // iterations with the range weights recomputed each time (local; --fixed-weights 1: measured
 // once) or lambda = 0.01 (global), and 10 vertex iterations; or (guided) with the guided method
-// at its defaults (guidance(Guidance::patch) alone); on T threads (default 1; with
+// at its defaults (guidance(Guidance::patch) alone); with the fold-over repair unless
+// --repair-fold-overs 0; on T threads (default 1; with
 // CGAL::Parallel_if_available_tag, so T > 1 needs TBB). Prints CSV rows
 //   label,faces,scheme,threads,stage,seconds,rss_after_load_mb,peak_rss_mb
 // (scheme: local, local-fixed, global or guided)
@@ -83,7 +84,7 @@ int main(int argc, char** argv)
     return 2;
   }
   int subdivide = 0, repeat = 1, threads = 1;
-  bool fixed_weights = false;
+  bool fixed_weights = false, repair = true;
   std::string scheme = "local", label = argv[1];
   for(int i = 2; i + 1 < argc; i += 2)
   {
@@ -94,6 +95,7 @@ int main(int argc, char** argv)
     else if(a == "--label") label = v;
     else if(a == "--threads") threads = std::max(1, std::stoi(v));
     else if(a == "--fixed-weights") fixed_weights = v == "1";
+    else if(a == "--repair-fold-overs") repair = v != "0";
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
 
@@ -124,9 +126,10 @@ int main(int argc, char** argv)
                     .lambda(0.01)
                     .face_neighborhood(MD::Face_neighborhood::vertex)
                     .number_of_vertex_iterations(10)
-                    .recompute_weights(!fixed_weights);
+                    .recompute_weights(!fixed_weights)
+                    .repair_fold_overs(repair);
   // the guided method at its defaults
-  const auto guided_np = MD::parameters::guidance(MD::Guidance::patch);
+  const auto guided_np = MD::parameters::guidance(MD::Guidance::patch).repair_fold_overs(repair);
   const bool guided = scheme == "guided";
   const MDI::Settings s = guided ? MDI::read_settings(guided_np) : MDI::read_settings(np);
 
@@ -187,7 +190,7 @@ int main(int argc, char** argv)
     {
       x = p.mesh.points;
       stage("vertex update", [&] {
-        MDI::update_vertices(p.mesh, normals, s.vertex_iterations, x, MDI::Progress{}, false, exec);
+        MDI::update_vertices(p.mesh, normals, s.vertex_update(), x, MDI::Progress{}, exec);
       });
     }
     stage("write back", [&] { MDI::write_points(m, x, np); });

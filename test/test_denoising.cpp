@@ -10,10 +10,13 @@
 
 #include <CGAL/Mesh_denoising/add_noise.h>
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/folded_faces.h>
 #include <CGAL/Mesh_denoising/metrics.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <filesystem>
 #include <iomanip>
@@ -990,3 +993,163 @@ TEST_CASE(oracle_guidance)
 }
 
 int main(int argc, char** argv) { return test::main(argc, argv); }
+
+// A flat grid with one vertex pushed through its ring, and the true normals as targets: the
+// update of Sun et al. is at rest (every face is orthogonal to its target), so only the fold-over
+// repair unfolds it, in the plane.
+TEST_CASE(fold_over_is_unfolded)
+{
+  Mesh grid;
+  CGAL::make_grid(10, 10, grid, true);
+  Mesh::Vertex_index pushed;
+  for(auto v : vertices(grid))
+    if(grid.point(v) == Point(5, 5, 0))
+      pushed = v;
+  CHECK(pushed != Mesh::null_vertex());
+  grid.point(pushed) = Point(6.6, 5.3, 0); // past its neighbour at (6, 5)
+  const std::size_t folded = MD::count_folded_faces(grid);
+  CHECK(folded > 0);
+  auto up = grid.add_property_map<Mesh::Face_index, Vector>("f:up", Vector(0, 0, 1)).first;
+
+  Mesh kept = grid, repaired = grid;
+  CHECK(MD::update_vertex_positions(kept, up, params::repair_fold_overs(false)));
+  CHECK(MD::update_vertex_positions(repaired, up)); // the repair is on by default
+  std::size_t kept_moved = 0;
+  double off_plane = 0, border_move = 0;
+  for(auto v : vertices(grid))
+  {
+    kept_moved += kept.point(v) == grid.point(v) ? 0 : 1;
+    off_plane = std::max(off_plane, std::abs(repaired.point(v).z()));
+    if(CGAL::is_border(v, grid))
+      border_move = std::max(border_move, std::sqrt(CGAL::squared_distance(repaired.point(v), grid.point(v))));
+  }
+  std::cout << "  folded faces: " << folded << " pushed, " << MD::count_folded_faces(kept)
+            << " without the repair, " << MD::count_folded_faces(repaired) << " with it; pushed vertex at "
+            << repaired.point(pushed) << std::endl;
+  CHECK(kept_moved == 0);
+  CHECK(MD::count_folded_faces(kept) == folded);
+  CHECK(MD::count_folded_faces(repaired) == 0);
+  CHECK(off_plane == 0 && border_move == 0);
+  // back inside the ring it was pushed out of
+  CHECK(std::abs(repaired.point(pushed).x() - 5) < 0.5 && std::abs(repaired.point(pushed).y() - 5) < 0.5);
+
+  // the same in the whole pipeline, on the shipped noisy fandisk: folded faces of the output at
+  // most a fifth of the input's, and fewer than without the repair
+  const Mesh noisy = load(shipped + "/fandisk_noisy.off");
+  const std::size_t input = MD::count_folded_faces(noisy);
+  for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
+    for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+    {
+      Mesh with = noisy, without = noisy;
+      CHECK(MD::denoise_mesh(with, params::guidance(guidance).scheme(scheme)));
+      CHECK(MD::denoise_mesh(without, params::guidance(guidance).scheme(scheme).repair_fold_overs(false)));
+      const std::size_t a = MD::count_folded_faces(with), b = MD::count_folded_faces(without);
+      std::cout << "  fandisk_noisy, guidance " << int(guidance) << ", scheme " << int(scheme)
+                << ": folded " << input << " -> " << a << " (" << b << " without the repair)" << std::endl;
+      CHECK(5 * a <= input);
+      CHECK(a < b);
+      CHECK(all_finite(with));
+    }
+  return 0;
+}
+
+namespace {
+
+// A cube [0, 1]^3 of n x n squares per side, each split into two triangles, facing outwards.
+// Returns the integer lattice coordinates (0..n) of every vertex in `lattice`.
+Mesh lattice_cube(int n, std::vector<std::array<int, 3>>& lattice)
+{
+  Mesh m;
+  std::map<std::array<int, 3>, Mesh::Vertex_index> index;
+  auto vertex = [&](std::array<int, 3> p) {
+    auto it = index.find(p);
+    if(it != index.end())
+      return it->second;
+    const Mesh::Vertex_index v = m.add_vertex(Point(double(p[0]) / n, double(p[1]) / n, double(p[2]) / n));
+    lattice.push_back(p);
+    return index[p] = v;
+  };
+  // origin, u, v with u x v the outward normal
+  const int sides[6][9] = {{n, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0, 0, 0, 1, 0, 1, 0},
+                           {0, n, 0, 0, 0, 1, 1, 0, 0}, {0, 0, 0, 1, 0, 0, 0, 0, 1},
+                           {0, 0, n, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 0, 1, 0, 1, 0, 0}};
+  for(const auto& s : sides)
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j)
+      {
+        auto at = [&](int a, int b) {
+          return vertex({s[0] + a * s[3] + b * s[6], s[1] + a * s[4] + b * s[7], s[2] + a * s[5] + b * s[8]});
+        };
+        const auto p = at(i, j), q = at(i + 1, j), r = at(i + 1, j + 1), t = at(i, j + 1);
+        m.add_face(p, q, r);
+        m.add_face(p, r, t);
+      }
+  return m;
+}
+
+} // namespace
+
+// A noisy cube keeps its corners and edges where they are: the fold-over repair moves a vertex
+// on an edge only along it and a corner not at all. Measured at 0.2 mel of Gaussian noise, in
+// mean edge lengths, without and with the repair: plain filter, corners 0.19 / 0.19 from their
+// place and edge vertices 0.23 / 0.22 from their lines; guided, corners 0.65 / 0.88 (the guided
+// rounds see the relaxed faces and round the corners more), edge vertices 0.18 / 0.21. The
+// tolerances: with the repair, corners within 0.25 (plain) and 1.0 (guided), edge vertices
+// within 0.25; and no worse than without it by more than 0.02 (plain) and 0.3 (guided, corners).
+TEST_CASE(cube_keeps_edges_and_corners)
+{
+  const int n = 16;
+  std::vector<std::array<int, 3>> lattice;
+  const Mesh cube = lattice_cube(n, lattice);
+  CHECK(CGAL::is_closed(cube) && num_faces(cube) == 6 * 2 * n * n);
+  Mesh noisy = cube;
+  MD::add_noise(noisy, MD::Noise::gaussian, 0.2, 5);
+  const double mel = 1.0 / n;
+  for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
+  {
+    double kept_corner = 0, kept_edge = 0;
+    for(bool repair : {false, true})
+    {
+      Mesh m = noisy;
+      CHECK(MD::denoise_mesh(m, params::guidance(guidance).repair_fold_overs(repair)));
+      double corner = 0, edge = 0;
+      for(std::size_t i = 0; i < lattice.size(); ++i)
+      {
+        const auto& l = lattice[i];
+        const Point& p = m.point(Mesh::Vertex_index(std::uint32_t(i)));
+        const double x[3] = {p.x(), p.y(), p.z()};
+        int on = 0; // coordinates on a face of the cube
+        double d2 = 0;
+        for(int k = 0; k < 3; ++k)
+          if(l[k] == 0 || l[k] == n)
+          {
+            ++on;
+            const double target = l[k] == 0 ? 0.0 : 1.0;
+            d2 += (x[k] - target) * (x[k] - target);
+          }
+        if(on == 3)
+          corner = std::max(corner, std::sqrt(d2) / mel);
+        else if(on == 2)
+          edge = std::max(edge, std::sqrt(d2) / mel);
+      }
+      std::cout << "  guidance " << int(guidance) << ", repair " << repair << ": folded "
+                << MD::count_folded_faces(noisy) << " -> " << MD::count_folded_faces(m)
+                << ", corners within " << corner << " mel, edge vertices within " << edge
+                << " mel of their lines" << std::endl;
+      CHECK(all_finite(m));
+      const bool guided = guidance == MD::Guidance::patch;
+      if(!repair)
+      {
+        kept_corner = corner;
+        kept_edge = edge;
+        continue;
+      }
+      CHECK(MD::count_folded_faces(m) == 0);
+      CHECK(corner < (guided ? 1.0 : 0.25));
+      CHECK(edge < 0.25);
+      CHECK(corner < kept_corner + (guided ? 0.3 : 0.02));
+      CHECK(edge < kept_edge + (guided ? 0.05 : 0.02));
+    }
+  }
+  return 0;
+}

@@ -6,6 +6,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/folded_faces.h>
 
 #include "read_input.h"
 
@@ -50,6 +51,7 @@ struct Options
   std::optional<MD::Face_neighborhood> neighborhood;
   std::optional<bool> interleave;
   bool recompute_weights = MD::internal::default_recompute_weights;
+  bool repair_fold_overs = MD::internal::default_repair_fold_overs;
   long threads = 0; // 0: all the machine's
 };
 
@@ -92,8 +94,13 @@ void print_help(std::ostream& os)
         "  --no-interleave           the normal filter, then the vertex update\n"
         "  --recompute-weights       recompute the range weights every iteration [on]\n"
         "  --fixed-weights           measure the range weights once, on the input (the paper)\n"
+        "  --keep-fold-overs         turn off the fold-over repair, the vertex update's tangential\n"
+        "                            term that unfolds folded faces and keeps features in place\n"
+        "                            [repair on]\n"
         "  --threads N               threads to use, >= 1 [all; the result is the same for any N]\n"
         "  -h, --help                show this help\n"
+        "\nThe tool reports the folded faces of the input and of the output: a face is folded\n"
+        "when its normal points away from the area-weighted mean normal of its edge neighbours.\n"
         "\nExit status: 0 success, 1 bad input or failed run, 2 usage error.\n"
         "The output is written to a temporary file and renamed, so a failed run writes nothing.\n";
 }
@@ -170,6 +177,7 @@ auto parameters_of(const Options& o, const Resolved& r, double sigma_s, double s
     .number_of_vertex_iterations(r.vertex_iterations)
     .recompute_weights(o.recompute_weights)
     .interleave_vertex_updates(r.interleave)
+    .repair_fold_overs(o.repair_fold_overs)
     .lambda(o.lambda);
 }
 
@@ -215,6 +223,7 @@ std::optional<Options> parse(int argc, char** argv)
     else if(a == "--no-interleave") o.interleave = false;
     else if(a == "--recompute-weights") o.recompute_weights = true;
     else if(a == "--fixed-weights") o.recompute_weights = false;
+    else if(a == "--keep-fold-overs") o.repair_fold_overs = false;
     else if(a == "--threads")
     {
       o.threads = parse_long(a, value());
@@ -325,7 +334,9 @@ int run(const Options& o)
   else
     std::cout << " lambda=" << o.lambda;
   std::cout << " interleave=" << (r.interleave ? "yes" : "no")
-            << " vertex_iterations=" << r.vertex_iterations << "\n";
+            << " vertex_iterations=" << r.vertex_iterations
+            << " repair_fold_overs=" << (o.repair_fold_overs ? "yes" : "no") << "\n";
+  const std::size_t folded_before = MD::count_folded_faces(mesh);
 
   // no two faces share an edge: the spatial term is irrelevant, any width will do
   const auto common = parameters_of(o, r, sigma_s, sigma_c > 0 ? sigma_c : 1.0);
@@ -335,6 +346,8 @@ int run(const Options& o)
   else
     MD::denoise_mesh<Concurrency>(mesh, common);
   const double t_denoise = seconds_since(t);
+  std::cout << "folded     " << folded_before << " faces in the input, "
+            << MD::count_folded_faces(mesh) << " in the output\n";
 
   // Write next to the output and rename, so that a failed write leaves no partial file.
   t = Clock::now();

@@ -6,6 +6,7 @@
 #ifndef CGAL_MESH_DENOISING_METRICS_H
 #define CGAL_MESH_DENOISING_METRICS_H
 
+#include <CGAL/Mesh_denoising/folded_faces.h>
 #include <CGAL/Mesh_denoising/parameters.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>

@@ -23,6 +23,14 @@ namespace Mesh_denoising {
   Vertices on an open boundary do not move, nor do the vertices that `vertex_is_constrained_map`
   marks, nor isolated vertices. The connectivity does not change.
 
+  That update is indifferent to a face folded upside down, so by default every second iteration
+  also takes a tangential step that unfolds such faces (`repair_fold_overs`): each vertex moves
+  towards the mean of the centroids of its faces, but only in the directions that the target
+  normals of its faces leave free, \f$ P_v = (I - M_v)^{128} \f$ with
+  \f$ M_v = \frac{1}{|F(v)|} \sum_{j \in F(v)} n_j n_j^T \f$: in the tangent plane on a smooth
+  part, along the feature line on a crease, not at all at a corner. So the step does not move the
+  surface where the normals define it, and features stay where they are.
+
   \tparam TriangleMesh a model of `FaceListGraph`
   \tparam FaceNormalMap a model of `ReadablePropertyMap` from `face_descriptor` to a vector type
           with `x()`, `y()` and `z()`; the normals should be of unit length
@@ -43,6 +51,13 @@ namespace Mesh_denoising {
                             halved (up to 8 times), then cancelled}
       \cgalParamType{`bool`}
       \cgalParamDefault{`false`}
+    \cgalParamNEnd
+    \cgalParamNBegin{repair_fold_overs}
+      \cgalParamDescription{if `true`, the tangential step above unfolds folded faces; if
+                            `false`, the update is that of Sun et al. alone, as in earlier
+                            versions, to the bit}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
     \cgalParamNEnd
     \cgalParamNBegin{vertex_is_constrained_map}
       \cgalParamDescription{vertices that must not move, in addition to the boundary vertices}
@@ -81,8 +96,8 @@ bool update_vertex_positions(TriangleMesh& tm, FaceNormalMap face_normals,
   std::vector<internal::Vec3> normals;
   internal::read_face_normals(tm, face_normals, np, normals);
   std::vector<internal::Vec3> x = p.mesh.points;
-  if(!internal::update_vertices(p.mesh, normals, s.vertex_iterations, x,
-                                internal::Progress{&p.callback}, s.prevent_face_inversions, exec))
+  if(!internal::update_vertices(p.mesh, normals, s.vertex_update(), x,
+                                internal::Progress{&p.callback}, exec))
     return false;
   internal::write_points(tm, x, np);
   return true;

@@ -77,8 +77,7 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
       filter_normals_global(field, p.sigma_s, p.sigma_c, s.lambda, guide, solver, normals, exec);
     const Progress vertex_progress{progress.callback, start + round_share * normal_share,
                                    round_share * (1.0 - normal_share)};
-    if(!update_vertices(p.mesh, normals, s.vertex_iterations, x, vertex_progress,
-                        s.prevent_face_inversions, exec, &origin))
+    if(!update_vertices(p.mesh, normals, s.vertex_update(), x, vertex_progress, exec, &origin))
       return false;
   }
   return true;

@@ -34,6 +34,7 @@ constexpr double default_lambda = 0.01;
 constexpr Face_neighborhood default_neighborhood = Face_neighborhood::vertex;
 constexpr bool default_recompute_weights = true;
 constexpr bool default_prevent_face_inversions = false;
+constexpr bool default_repair_fold_overs = true;
 constexpr unsigned max_iterations = 100000;
 // The guided method's own defaults (Zhang et al. 2015), measured with the benchmark suite on the
 // public pairs (doc/results.md): a radius neighbourhood of 2 sigma-bar, sigma_s 0.28 on the
@@ -58,6 +59,12 @@ struct Settings
   Guide_kind guide = Guide_kind::normals;
   double neighborhood_radius = 0; // 0: guided_radius_factor mean centroid distances
   bool interleave = false;
+  bool repair_fold_overs = default_repair_fold_overs;
+
+  Vertex_update vertex_update() const
+  {
+    return Vertex_update{vertex_iterations, prevent_face_inversions, repair_fold_overs};
+  }
 };
 
 [[noreturn]] inline void bad_parameter(const std::string& name, const std::string& what, double value)
@@ -112,6 +119,8 @@ Settings read_settings(const NamedParameters& np)
                                          default_recompute_weights);
   s.prevent_face_inversions = choose_parameter(
     get_parameter(np, internal_np::prevent_face_inversions), default_prevent_face_inversions);
+  s.repair_fold_overs = choose_parameter(get_parameter(np, internal_np::repair_fold_overs),
+                                         default_repair_fold_overs);
   s.interleave = choose_parameter(get_parameter(np, internal_np::interleave_vertex_updates),
                                   guided && s.scheme == Scheme::local);
 

@@ -54,29 +54,75 @@ inline void limit_steps(const Flat_mesh& m, const std::vector<Vec3>& x, std::vec
     step[v] = scale[v] * step[v];
 }
 
+// What a call of update_vertices does besides the iterations of Sun et al.
+struct Vertex_update
+{
+  unsigned iterations = 10;
+  bool prevent_inversions = false; // see limit_steps
+  bool repair_fold_overs = false;  // the tangential term, see update_vertices
+};
+
+// The tangential term's free directions at a vertex: P = (I - M)^128 for M = 1/|F(v)| sum n n^T
+// over its faces' target normals (xx, xy, xz, yy, yz, zz). M has trace 1 and eigenvalues in
+// [0, 1], so P keeps the eigenvectors of M with the factor (1 - lambda)^128: 1 along directions
+// no normal has a component in; 0 along a single normal (lambda 1); 1e-4 across a crease of 30
+// degrees between two equal fans (lambda 0.067), 0.11 across one of 15 degrees, 0.38 across one
+// of 10; about 0 at a corner (three lambdas of about 1/3). It is smooth in the normals, needs no
+// eigen-decomposition, and is the same for n and -n, so a folded face's reversed target does not
+// change the plane its vertices move in. (The power was measured on the public pairs: 64 lets
+// vertices on the sharp sphere's weak creases slide, 256 unfolds too little; doc/results.md.)
+inline std::array<double, 6> free_directions(const std::array<double, 7>& m)
+{
+  std::array<double, 6> p{1 - m[0], -m[1], -m[2], 1 - m[3], -m[4], 1 - m[5]};
+  for(int k = 0; k < 7; ++k) // square 7 times: the 128th power
+  {
+    const std::array<double, 6> a = p;
+    p = {a[0] * a[0] + a[1] * a[1] + a[2] * a[2], a[0] * a[1] + a[1] * a[3] + a[2] * a[4],
+         a[0] * a[2] + a[1] * a[4] + a[2] * a[5], a[1] * a[1] + a[3] * a[3] + a[4] * a[4],
+         a[1] * a[2] + a[3] * a[4] + a[4] * a[5], a[2] * a[2] + a[4] * a[4] + a[5] * a[5]};
+  }
+  return p;
+}
+
+// The step of the tangential term, as a fraction of the way to the mean of the face centroids;
+// it is taken every second iteration (measured: the same results as half the step every
+// iteration, at two thirds of the extra cost)
+constexpr double tangential_step = 1.0;
+
 // Vertex updating of Sun et al. 2007 (Eq. 8 there): T Jacobi iterations of
 // x_v <- x_v + 1/|F(v)| sum_{j in F(v)} n_j (n_j . (c_j - x_v)), with the centroids c_j of the
 // current positions. Fixed vertices do not move. With `prevent_inversions`, no iteration
-// inverts a face (see limit_steps). Returns false if cancelled.
+// inverts a face (see limit_steps).
+//
+// With `repair_fold_overs`, every second iteration (and a single one) adds a tangential term that
+// unfolds folded faces: mu P_v (1/|F(v)| sum_j c_j - x_v), a step of mu = tangential_step towards
+// the mean of the centroids around v (an umbrella step, which moves a vertex pushed through its
+// ring back into it), restricted by P_v (free_directions) to the directions that the target
+// normals around v leave free: the tangent plane on a smooth part, the feature line on a crease,
+// none at a corner. So it does not move the surface where the normals define it, and features stay put.
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
 // not change: each iteration then gathers one vector per incident face instead of a normal and
-// a centroid. o is the centre of the bounding box (or `origin`, a point near the mesh), so that
-// the two terms stay of the size of the mesh, not of its distance from the origin, and cancel no
-// more than the direct form.
+// a centroid (and c_j - o as well where the tangential term is taken). o is the centre of the
+// bounding box (or `origin`, a point near the mesh), so that the terms stay of the size of the
+// mesh, not of its distance from the origin, and cancel no more than the direct form.
+// Returns false if cancelled.
 inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
-                            unsigned iterations, std::vector<Vec3>& x, const Progress& progress,
-                            bool prevent_inversions = false, const Execution& exec = {},
-                            const Vec3* origin = nullptr)
+                            const Vertex_update& u, std::vector<Vec3>& x, const Progress& progress,
+                            const Execution& exec = {}, const Vec3* origin = nullptr)
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
-  if(iterations == 0 || nv == 0)
+  if(u.iterations == 0 || nv == 0)
     return true;
+  const bool tangential = u.repair_fold_overs;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
   std::vector<std::array<double, 7>> frame;
+  std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
   resize_large(frame, nv);
+  if(tangential)
+    resize_large(free, nv);
   for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
     for(std::size_t v = begin; v < end; ++v)
     {
@@ -95,20 +141,27 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
           a[c] *= a[6];
       }
       frame[v] = a;
+      if(tangential)
+        free[v] = free_directions(a);
     }
   });
-  std::vector<Vec3> g, step;
+  std::vector<Vec3> g, c, step; // c: with the tangential term, c_j - o
   resize_large(g, nf);
-  if(prevent_inversions)
+  if(tangential)
+    resize_large(c, nf);
+  if(u.prevent_inversions)
     resize_large(step, nv);
-  for(unsigned it = 0; it < iterations; ++it)
+  for(unsigned it = 0; it < u.iterations; ++it)
   {
+    const bool tangential_now = tangential && (it % 2 == 1 || u.iterations == 1);
     for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
       for(std::size_t f = begin; f < end; ++f)
       {
         const auto& t = m.faces[f];
-        const Vec3 c = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
-        g[f] = dot(normals[f], c) * normals[f];
+        const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
+        g[f] = dot(normals[f], cf) * normals[f];
+        if(tangential_now)
+          c[f] = cf;
       }
     });
     // Each vertex reads only its own position and the g of this iteration, so the step can be
@@ -120,21 +173,33 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
         Vec3 d;
         if(a[6] != 0)
         {
-          Vec3 s;
-          for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+          Vec3 s, sc;
+          const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
+          for(Index k = b; k < e; ++k)
             s += g[m.vertex_faces.items[k]];
+          if(tangential_now)
+            for(Index k = b; k < e; ++k)
+              sc += c[m.vertex_faces.items[k]];
           const Vec3 p = x[v] - o;
           d = Vec3{a[6] * s.x - (a[0] * p.x + a[1] * p.y + a[2] * p.z),
                    a[6] * s.y - (a[1] * p.x + a[3] * p.y + a[4] * p.z),
                    a[6] * s.z - (a[2] * p.x + a[4] * p.y + a[5] * p.z)};
+          if(tangential_now)
+          {
+            const std::array<double, 6>& q = free[v];
+            const Vec3 l = a[6] * sc - p; // to the mean of the centroids
+            d += tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
+                                        q[1] * l.x + q[3] * l.y + q[4] * l.z,
+                                        q[2] * l.x + q[4] * l.y + q[5] * l.z};
+          }
         }
-        if(prevent_inversions)
+        if(u.prevent_inversions)
           step[v] = d;
         else if(a[6] != 0)
           x[v] += d;
       }
     });
-    if(prevent_inversions)
+    if(u.prevent_inversions)
     {
       limit_steps(m, x, step);
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
@@ -142,7 +207,7 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
           x[v] += step[v];
       });
     }
-    if(!progress(double(it + 1) / double(iterations)))
+    if(!progress(double(it + 1) / double(u.iterations)))
       return false;
   }
   return true;
