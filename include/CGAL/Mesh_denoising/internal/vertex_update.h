@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace CGAL {
@@ -71,17 +72,34 @@ struct Vertex_update
 // eigen-decomposition, and is the same for n and -n, so a folded face's reversed target does not
 // change the plane its vertices move in. (The power was measured on the public pairs: 64 lets
 // vertices on the sharp sphere's weak creases slide, 256 unfolds too little; doc/results.md.)
-inline std::array<double, 6> free_directions(const std::array<double, 7>& m)
+// P for the `count` (at most free_block) vertices from `m` into `out`, the vertices side by side
+// in each operation so that the squarings vectorise.
+constexpr std::size_t free_block = 32;
+inline void free_directions(const std::array<double, 7>* m, std::size_t count,
+                            std::array<double, 6>* out)
 {
-  std::array<double, 6> p{1 - m[0], -m[1], -m[2], 1 - m[3], -m[4], 1 - m[5]};
+  alignas(64) double p[6][free_block], a[6][free_block];
+  for(std::size_t i = 0; i < free_block; ++i)
+  {
+    const std::array<double, 7>& q = m[i < count ? i : 0];
+    p[0][i] = 1 - q[0]; p[1][i] = -q[1]; p[2][i] = -q[2];
+    p[3][i] = 1 - q[3]; p[4][i] = -q[4]; p[5][i] = 1 - q[5];
+  }
   for(int k = 0; k < 7; ++k) // square 7 times: the 128th power
   {
-    const std::array<double, 6> a = p;
-    p = {a[0] * a[0] + a[1] * a[1] + a[2] * a[2], a[0] * a[1] + a[1] * a[3] + a[2] * a[4],
-         a[0] * a[2] + a[1] * a[4] + a[2] * a[5], a[1] * a[1] + a[3] * a[3] + a[4] * a[4],
-         a[1] * a[2] + a[3] * a[4] + a[4] * a[5], a[2] * a[2] + a[4] * a[4] + a[5] * a[5]};
+    std::memcpy(a, p, sizeof a);
+    for(std::size_t i = 0; i < free_block; ++i)
+    {
+      p[0][i] = a[0][i] * a[0][i] + a[1][i] * a[1][i] + a[2][i] * a[2][i];
+      p[1][i] = a[0][i] * a[1][i] + a[1][i] * a[3][i] + a[2][i] * a[4][i];
+      p[2][i] = a[0][i] * a[2][i] + a[1][i] * a[4][i] + a[2][i] * a[5][i];
+      p[3][i] = a[1][i] * a[1][i] + a[3][i] * a[3][i] + a[4][i] * a[4][i];
+      p[4][i] = a[1][i] * a[2][i] + a[3][i] * a[4][i] + a[4][i] * a[5][i];
+      p[5][i] = a[2][i] * a[2][i] + a[4][i] * a[4][i] + a[5][i] * a[5][i];
+    }
   }
-  return p;
+  for(std::size_t i = 0; i < count; ++i)
+    out[i] = {p[0][i], p[1][i], p[2][i], p[3][i], p[4][i], p[5][i]};
 }
 
 // The step of the tangential term, as a fraction of the way to the mean of the face centroids;
@@ -141,9 +159,10 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
           a[c] *= a[6];
       }
       frame[v] = a;
-      if(tangential)
-        free[v] = free_directions(a);
     }
+    if(tangential)
+      for(std::size_t v = begin; v < end; v += free_block)
+        free_directions(frame.data() + v, std::min(free_block, end - v), free.data() + v);
   });
   std::vector<Vec3> g, c, step; // c: with the tangential term, c_j - o
   resize_large(g, nf);
