@@ -391,13 +391,13 @@ int main(int argc, char** argv)
     }
     // the same defaults without the fold-over repair
     for(const Config& cfg :
-        {Config{"Scheme I", "defaults, repair_fold_overs=false",
+        {Config{"Scheme I", "defaults repair_fold_overs=false",
                 [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::repair_fold_overs(false)); }},
-         Config{"Scheme II", "defaults, repair_fold_overs=false",
+         Config{"Scheme II", "defaults repair_fold_overs=false",
                 [](Mesh& x) {
                   MD::denoise_mesh(x, MD::parameters::scheme(MD::Scheme::global).repair_fold_overs(false));
                 }},
-         Config{"Guided", "defaults, repair_fold_overs=false", [](Mesh& x) {
+         Config{"Guided", "defaults repair_fold_overs=false", [](Mesh& x) {
                   MD::denoise_mesh(x, MD::parameters::guidance(MD::Guidance::patch).repair_fold_overs(false));
                 }}})
       write_table_row(out, c, cfg, "defaults-keep-fold-overs", run_config(c, cfg, false));

@@ -4,18 +4,24 @@
 //                [--recompute-weights | --fixed-weights] [--prevent-inversions]
 //                [--solver cg|eigen-cg|ldlt] [--repeat N] [--guidance none|patch|oracle]
 //                [--neighborhood vertex|edge|radius] [--radius R] [--interleave 0|1]
-//                [--keep-fold-overs] [--write OUT]
+//                [--keep-fold-overs] [--write OUT] [--cgal-relaxation N [--cgal-sharp-angle A]]
 //   Without --guidance, the plain filter with the options given; with --guidance patch, the
 //   guided method's defaults for what is not given; oracle: the clean mesh's normals as the
 //   guidance field (guidance_normal_map), with the guided defaults.
 //   cg: the default (matrix-free); eigen-cg: the same method through the solver traits, on the
 //   assembled matrix with Eigen's ConjugateGradient; ldlt: Eigen's SimplicialLDLT
+//   --cgal-relaxation N: then N passes of CGAL's Polygon_mesh_processing::tangential_relaxation
+//   (open-boundary vertices constrained; with --cgal-sharp-angle A, the edges whose dihedral
+//   angle exceeds A degrees too, from detect_sharp_edges), the alternative to the fold-over
+//   repair that doc/results.md compares it with.
 // Prints one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
 // time of the library call (no I/O) over N runs.
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 
 #include <CGAL/Mesh_denoising/add_noise.h>
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
@@ -57,7 +63,8 @@ int main(int argc, char** argv)
   int K = MD::internal::default_normal_iterations, T = MD::internal::default_vertex_iterations;
   int repeat = 1, interleave = -1; // -1: the default
   std::string guidance = "none", output;
-  double radius = 0;
+  double radius = 0, sharp_angle = 0;
+  int relaxation = 0;
   bool k_given = false, t_given = false, sigma_given = false, nb_given = false;
   bool recompute = MD::internal::default_recompute_weights, prevent = false, repair = true;
   for(int i = 3; i < argc; ++i)
@@ -78,6 +85,8 @@ int main(int argc, char** argv)
     else if(a == "--prevent-inversions") prevent = true;
     else if(a == "--keep-fold-overs") repair = false;
     else if(a == "--write") output = next();
+    else if(a == "--cgal-relaxation") relaxation = std::atoi(next().c_str());
+    else if(a == "--cgal-sharp-angle") sharp_angle = std::atof(next().c_str());
     else if(a == "--solver") solver = next();
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
@@ -144,6 +153,21 @@ int main(int argc, char** argv)
       denoise(m, base.sparse_linear_solver(Assembled_cg()));
     else
       denoise(m, base);
+    if(relaxation > 0)
+    {
+      namespace PMP = CGAL::Polygon_mesh_processing;
+      auto fixed = m.add_property_map<Mesh::Vertex_index, bool>("v:fixed", false).first;
+      auto sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+      for(auto v : vertices(m))
+        fixed[v] = bool(CGAL::is_border(v, m));
+      if(sharp_angle > 0)
+        PMP::detect_sharp_edges(m, sharp_angle, sharp);
+      PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(unsigned(relaxation))
+                                      .vertex_is_constrained_map(fixed)
+                                      .edge_is_constrained_map(sharp));
+      m.remove_property_map(fixed);
+      m.remove_property_map(sharp);
+    }
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   }
   std::sort(times.begin(), times.end());
