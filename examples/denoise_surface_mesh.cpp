@@ -1,9 +1,12 @@
-// Scheme I (local) on a CGAL::Surface_mesh: read, denoise, write.
+// Scheme I (local) on a CGAL::Surface_mesh: read, denoise, write, and count the folded faces
+// before and after (the vertex update unfolds them by default; repair_fold_overs(false) keeps
+// the plain update of Sun et al.).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/folded_faces.h>
 
 #include <iostream>
 
@@ -23,6 +26,7 @@ int main(int argc, char** argv)
     return 1;
   }
 
+  const std::size_t folded = MD::count_folded_faces(mesh);
   MD::denoise_mesh(mesh, MD::parameters::scheme(MD::Scheme::local)
                            .sigma_s(0.35)
                            .number_of_iterations(5)
@@ -30,6 +34,7 @@ int main(int argc, char** argv)
 
   if(!CGAL::IO::write_polygon_mesh(out, mesh, CGAL::parameters::stream_precision(17)))
     return 1;
-  std::cout << "wrote " << out << "\n";
+  std::cout << "folded faces: " << folded << " in the input, " << MD::count_folded_faces(mesh)
+            << " in the output\nwrote " << out << "\n";
   return 0;
 }
