@@ -58,10 +58,12 @@ inline void limit_steps(const Flat_mesh& m, const std::vector<Vec3>& x, std::vec
 // What a call of update_vertices does besides the iterations of Sun et al.
 struct Vertex_update
 {
-  unsigned iterations = 10;
+  unsigned iterations = 0;
   bool prevent_inversions = false; // see limit_steps
   bool repair_fold_overs = false;  // the tangential term, see update_vertices
 };
+
+constexpr std::size_t free_block = 32; // the vertices free_directions takes at a time
 
 // The tangential term's free directions at a vertex: P = (I - M)^128 for M = 1/|F(v)| sum n n^T
 // over its faces' target normals (xx, xy, xz, yy, yz, zz). M has trace 1 and eigenvalues in
@@ -71,10 +73,10 @@ struct Vertex_update
 // of 10; about 0 at a corner (three lambdas of about 1/3). It is smooth in the normals, needs no
 // eigen-decomposition, and is the same for n and -n, so a folded face's reversed target does not
 // change the plane its vertices move in. (The power was measured on the public pairs: 64 lets
-// vertices on the sharp sphere's weak creases slide, 256 unfolds too little; doc/results.md.)
-// P for the `count` (at most free_block) vertices from `m` into `out`, the vertices side by side
-// in each operation so that the squarings vectorise.
-constexpr std::size_t free_block = 32;
+// vertices on the sharp sphere's weak creases slide, 256 unfolds too little; doc/reference.md.)
+//
+// free_directions computes P for the `count` (at most free_block) vertices from `m` into `out`,
+// the vertices side by side in each operation so that the squarings vectorise.
 inline void free_directions(const std::array<double, 7>* m, std::size_t count,
                             std::array<double, 6>* out)
 {
@@ -117,7 +119,8 @@ constexpr double tangential_step = 1.0;
 // the mean of the centroids around v (an umbrella step, which moves a vertex pushed through its
 // ring back into it), restricted by P_v (free_directions) to the directions that the target
 // normals around v leave free: the tangent plane on a smooth part, the feature line on a crease,
-// none at a corner. So it does not move the surface where the normals define it, and features stay put.
+// none at a corner. So it does not move the surface where the normals define it, and features
+// stay put.
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
@@ -194,11 +197,16 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
         {
           Vec3 s, sc;
           const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
-          for(Index k = b; k < e; ++k)
-            s += g[m.vertex_faces.items[k]];
           if(tangential_now)
             for(Index k = b; k < e; ++k)
-              sc += c[m.vertex_faces.items[k]];
+            {
+              const Index f = m.vertex_faces.items[k];
+              s += g[f];
+              sc += c[f];
+            }
+          else
+            for(Index k = b; k < e; ++k)
+              s += g[m.vertex_faces.items[k]];
           const Vec3 p = x[v] - o;
           d = Vec3{a[6] * s.x - (a[0] * p.x + a[1] * p.y + a[2] * p.z),
                    a[6] * s.y - (a[1] * p.x + a[3] * p.y + a[4] * p.z),
