@@ -1095,7 +1095,8 @@ Mesh lattice_cube(int n, std::vector<std::array<int, 3>>& lattice)
 // place and edge vertices 0.23 / 0.22 from their lines; guided, corners 0.65 / 0.88 (the guided
 // rounds see the relaxed faces and round the corners more), edge vertices 0.18 / 0.21. The
 // tolerances: with the repair, corners within 0.25 (plain) and 1.0 (guided), edge vertices
-// within 0.25; and no worse than without it by more than 0.02 (plain) and 0.3 (guided, corners).
+// within 0.25; and no worse than without it by more than 0.02 (plain), 0.3 (guided corners) and
+// 0.05 (guided edge vertices).
 TEST_CASE(cube_keeps_edges_and_corners)
 {
   const int n = 16;
