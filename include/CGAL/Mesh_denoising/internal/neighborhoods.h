@@ -230,37 +230,53 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
 {
   const std::size_t nf = m.number_of_faces();
   const double r2 = radius * radius;
-  std::vector<Index> row, expanded; // scratch, copied for each run: a few dozen items each
-  Csr n = rows_by_pieces(nf, exec, [&m, &vertex_nb, &centroids, r2, include_self, row, expanded](
-                                     std::size_t i, std::vector<Index>& out) mutable {
+  // scratch, copied for each run: the row (a few dozen items), and per face and per vertex the
+  // last row that met it (sized on first use, so that the copies are empty)
+  std::vector<Index> row, face_seen, vertex_seen;
+  Csr n = rows_by_pieces(nf, exec, [&m, &vertex_nb, &centroids, r2, include_self, row, face_seen,
+                                    vertex_seen](std::size_t i, std::vector<Index>& out) mutable {
+    constexpr Index none = ~Index(0);
+    if(face_seen.empty())
+    {
+      face_seen.assign(m.number_of_faces(), none);
+      vertex_seen.assign(m.number_of_vertices(), none);
+    }
+    const Index me = Index(i);
     const std::array<Index, 3>& t = m.faces[i];
     const Vec3& c = centroids[i];
-    row.assign(1, Index(i));
+    // f_i, its vertices and N_II(i) are met; the faces of N_II(i) within the radius start the
+    // queue
+    face_seen[i] = me;
+    for(Index v : t)
+      vertex_seen[v] = me;
+    row.assign(1, me);
     for(Index k = vertex_nb.begin(i); k < vertex_nb.end(i); ++k)
-      if(squared_length(centroids[vertex_nb.items[k]] - c) <= r2)
-        row.push_back(vertex_nb.items[k]);
-    // the faces beyond N_II(i) come after; they are written without branches, whether they
-    // count or not (which is as good as random), and may repeat until the end
-    expanded.clear();
+    {
+      const Index j = vertex_nb.items[k];
+      face_seen[j] = me;
+      if(squared_length(centroids[j] - c) <= r2)
+        row.push_back(j);
+    }
     for(std::size_t q = 1; q < row.size(); ++q) // the row is the queue too
       for(Index v : m.faces[row[q]])
       {
-        bool seen = v == t[0] || v == t[1] || v == t[2];
-        for(Index u : expanded)
-          seen |= u == v;
-        if(seen)
+        if(vertex_seen[v] == me)
           continue;
-        expanded.push_back(v);
-        const auto face = [&](Index k) { return m.vertex_faces.items[k]; };
-        append_where(row, m.vertex_faces.begin(v), m.vertex_faces.end(v), face, [&](Index k) {
-          const Index j = face(k);
-          return (squared_length(centroids[j] - c) <= r2) & !share_a_vertex(t, m.faces[j]);
-        });
+        vertex_seen[v] = me;
+        for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+        {
+          const Index j = m.vertex_faces.items[k];
+          if(face_seen[j] == me)
+            continue;
+          face_seen[j] = me;
+          if(squared_length(centroids[j] - c) <= r2)
+            row.push_back(j);
+        }
       }
     if(include_self)
-      row.push_back(Index(i));
+      row.push_back(me);
     std::sort(row.begin() + 1, row.end());
-    out.insert(out.end(), row.begin() + 1, std::unique(row.begin() + 1, row.end()));
+    out.insert(out.end(), row.begin() + 1, row.end());
   });
   if(!symmetric)
     return n;
