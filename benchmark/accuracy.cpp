@@ -1,7 +1,7 @@
 // Accuracy benchmark for one model: runs Scheme I, Scheme II, the guided method, UNF, BMF and PMC with their
 // defaults and over a parameter grid, and appends the results to CSV files.
 //
-//   accuracy --label NAME --clean CLEAN (--noisy NOISY | --noise gaussian|impulsive --level L --seed S)
+//   accuracy --label NAME --clean CLEAN (--noisy NOISY | --noise gaussian|impulsive|normal|mixed --level L --seed S)
 //            [--grid quick|full] --out DIR
 //
 // DIR/table.csv gets two rows per method: its defaults, and the grid point of least E_v (re-run
@@ -142,18 +142,20 @@ const char* name(MD::Face_neighborhood n) { return n == MD::Face_neighborhood::v
 Method scheme_one(bool quick)
 {
   Method m;
-  m.defaults = {"Scheme I", "defaults: sigma_s=automatic K=" +
-                              fmt(MDI::default_normal_iterations) + " T=" +
+  m.defaults = {"Scheme I", "defaults: sigma_s=automatic K=automatic T=" +
                               fmt(MDI::default_vertex_iterations) + " nb=" + name(MDI::default_neighborhood) +
                               " recompute=" + (MDI::default_recompute_weights ? "yes" : "no"),
                 [](Mesh& x) { MD::denoise_mesh(x); }};
   for(auto nb : quick ? std::vector<MD::Face_neighborhood>{MD::Face_neighborhood::vertex}
                       : std::vector<MD::Face_neighborhood>{MD::Face_neighborhood::vertex, MD::Face_neighborhood::edge})
-    for(double ss : pick(quick, {0.3, 0.5}, {0.2, 0.3, 0.4, 0.5, 0.6}))
+    for(double ss : pick(quick, {0.3, 0.5}, {0.2, 0.3, 0.4, 0.5, 0.6, 1.0}))
       for(bool rec : {false, true})
-        for(int K : pick(quick, {5, 20}, {3, 5, 10, 20, 40}))
+        for(int K : pick(quick, {5, 20}, {1, 2, 3, 5, 10, 20, 40}))
           for(int T : pick(quick, {10}, {10, 20}))
           {
+            // the grid's extension (sigma_s 1.0, K 1 and 2) with recomputed weights only
+            if((ss > 0.6 || K < 3) && !rec)
+              continue;
             const auto np = MD::parameters::sigma_s(ss).number_of_iterations(K).recompute_weights(rec)
                               .face_neighborhood(nb).number_of_vertex_iterations(T);
             m.grid.push_back({"Scheme I",
@@ -167,8 +169,8 @@ Method scheme_one(bool quick)
 Method scheme_two(bool quick)
 {
   Method m;
-  m.defaults = {"Scheme II", "defaults: sigma_s=automatic lambda=" +
-                               fmt(MDI::default_lambda) + " T=" + fmt(MDI::default_vertex_iterations) +
+  m.defaults = {"Scheme II", "defaults: sigma_s=automatic lambda=automatic T=" +
+                               fmt(MDI::default_vertex_iterations) +
                                " nb=" + name(MDI::default_neighborhood),
                 [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::scheme(MD::Scheme::global)); }};
   // the paper uses N_II for every Scheme II result; the filtered normals are shared by the
@@ -349,6 +351,15 @@ int main(int argc, char** argv)
         MD::add_noise(c.noisy, MD::Noise::gaussian, level, seed);
       else if(noise_kind == "impulsive")
         MD::add_noise(c.noisy, MD::Noise::impulsive, level, seed, 0.1);
+      else if(noise_kind == "normal")
+        MD::add_noise(c.noisy, MD::Noise::gaussian_normal, level, seed);
+      else if(noise_kind == "mixed")
+      {
+        // Gaussian noise of half the level in random directions, then impulses of the level
+        // along the normals on a tenth of the vertices
+        MD::add_noise(c.noisy, MD::Noise::gaussian, 0.5 * level, seed);
+        MD::add_noise(c.noisy, MD::Noise::impulsive, level, seed + 1000, 0.1);
+      }
       else
         throw std::runtime_error("unknown noise " + noise_kind);
       c.noise = noise_kind + " " + fmt(level);

@@ -246,23 +246,24 @@ TEST_CASE(face_area_map_is_used)
 
 TEST_CASE(automatic_sigmas)
 {
-  // a flat grid: all normals agree, so sigma_s takes its floor, and sigma_c is a centroid spacing
+  // a flat grid: no noise, so sigma_s is 0.4, and sigma_c is a centroid spacing
   Mesh grid;
   CGAL::make_grid(10, 10, grid, true);
   const MD::Automatic_sigmas flat = MD::automatic_sigmas(grid);
-  CHECK(std::abs(flat.sigma_s - 0.2) < 1e-15);
+  CHECK(MD::estimate_noise_level(grid) < 1e-12);
+  CHECK(flat.sigma_s == 0.4);
   CHECK(flat.sigma_c > 0 && flat.sigma_c < MD::mean_edge_length(grid));
 
-  // noisier normals, wider range Gaussian, within the paper's [0.2, 0.6]
+  // 0.4, and a wider range Gaussian on strong noise (a noise level of 0.5 or more)
   Mesh m = load(shipped + "/fandisk.off"), mild = m, strong = m;
   MD::add_gaussian_noise(mild, 0.1, 5);
-  MD::add_gaussian_noise(strong, 0.5, 5);
+  MD::add_noise(strong, MD::Noise::gaussian_normal, 0.7, 5); // along the normals
   const double clean_s = MD::automatic_sigmas(m).sigma_s, mild_s = MD::automatic_sigmas(mild).sigma_s,
                strong_s = MD::automatic_sigmas(strong).sigma_s;
   std::cout << "  automatic sigma_s: clean " << clean_s << ", 0.1 mel noise " << mild_s
-            << ", 0.5 mel noise " << strong_s << std::endl;
-  CHECK(clean_s < mild_s && mild_s < strong_s);
-  CHECK(clean_s >= 0.2 && strong_s <= 0.6);
+            << ", 0.7 mel noise along the normals " << strong_s << " (noise level " << MD::estimate_noise_level(strong)
+            << ")" << std::endl;
+  CHECK(clean_s == 0.4 && mild_s == 0.4 && strong_s == 0.6);
 
   // omitting sigma_s and sigma_c is passing the automatic values
   const MD::Automatic_sigmas a = MD::automatic_sigmas(mild);
@@ -1033,8 +1034,8 @@ TEST_CASE(fold_over_is_unfolded)
   // back inside the ring it was pushed out of
   CHECK(std::abs(repaired.point(pushed).x() - 5) < 0.5 && std::abs(repaired.point(pushed).y() - 5) < 0.5);
 
-  // the same in the whole pipeline, on the shipped noisy fandisk: folded faces of the output at
-  // most a fifth of the input's, and fewer than without the repair
+  // the same in the whole pipeline, on the shipped noisy fandisk: folded faces of the output
+  // far fewer than the input's, and fewer than without the repair
   const Mesh noisy = load(shipped + "/fandisk_noisy.off");
   const std::size_t input = MD::count_folded_faces(noisy);
   for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
@@ -1046,7 +1047,10 @@ TEST_CASE(fold_over_is_unfolded)
       const std::size_t a = MD::count_folded_faces(with), b = MD::count_folded_faces(without);
       std::cout << "  fandisk_noisy, guidance " << int(guidance) << ", scheme " << int(scheme)
                 << ": folded " << input << " -> " << a << " (" << b << " without the repair)" << std::endl;
-      CHECK(5 * a <= input);
+      // at most a fifth of the input's with guidance, a quarter without: measured 0 and 0
+      // guided, 23 and 22 plain (local, global), where the plain filter's automatic sigma_s of
+      // 0.4 keeps more of the noise's creases than the wider range it had before (18 and 15)
+      CHECK((guidance == MD::Guidance::patch ? 5 : 4) * a <= input);
       CHECK(a < b);
       CHECK(all_finite(with));
     }
@@ -1151,6 +1155,77 @@ TEST_CASE(cube_keeps_edges_and_corners)
       CHECK(corner < kept_corner + (guided ? 0.3 : 0.02));
       CHECK(edge < kept_edge + (guided ? 0.05 : 0.02));
     }
+  }
+  return 0;
+}
+
+// The automatic parameters: automatic_parameters reports what denoise_mesh uses (the same bits
+// when they are given by hand), the noise estimate follows the noise, ignores scale and threads,
+// strength scales the amount of smoothing, and a bad strength is refused.
+TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
+{
+  const Mesh truth = load(shipped + "/fandisk.off");
+  const Mesh noisy = load(shipped + "/fandisk_noisy.off");
+  const double clean_level = MD::estimate_noise_level(truth);
+  const double level = MD::estimate_noise_level(noisy);
+  std::cout << "  noise level: clean " << clean_level << ", noisy " << level << "\n";
+  CHECK(clean_level >= 0 && clean_level < 0.03);
+  CHECK(level > 0.1 && level < 0.4); // 0.3 mel of Gaussian noise in random directions
+  Mesh scaled = noisy;
+  for(auto v : vertices(scaled))
+    scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+  CHECK(std::abs(MD::estimate_noise_level(scaled) / level - 1) < 1e-9);
+  CHECK(MD::estimate_noise_level<CGAL::Parallel_if_available_tag>(noisy) == level);
+
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+    for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
+    {
+      const auto np = params::scheme(scheme).guidance(guidance);
+      const MD::Automatic_parameters a = MD::automatic_parameters(noisy, np);
+      CHECK(a.noise_level == level);
+      Mesh automatic = noisy, by_hand = noisy;
+      CHECK(MD::denoise_mesh(automatic, np));
+      CHECK(MD::denoise_mesh(by_hand, np.sigma_s(a.sigma_s).sigma_c(a.sigma_c)
+                                        .number_of_iterations(a.number_of_iterations)
+                                        .lambda(a.lambda)
+                                        .number_of_vertex_iterations(a.number_of_vertex_iterations)
+                                        .face_neighborhood(a.face_neighborhood)
+                                        .interleave_vertex_updates(a.interleave_vertex_updates)));
+      double worst = 0;
+      for(auto v : vertices(noisy))
+        worst = std::max(worst, std::sqrt(CGAL::squared_distance(automatic.point(v), by_hand.point(v))));
+      CHECK(worst == 0);
+      CHECK(errors(automatic, truth).ev < 0.6 * errors(noisy, truth).ev);
+      // strength: more smoothing for s > 1, less for s < 1
+      const MD::Automatic_parameters more = MD::automatic_parameters(noisy, np.strength(2.0));
+      const MD::Automatic_parameters less = MD::automatic_parameters(noisy, np.strength(0.5));
+      if(scheme == MD::Scheme::local)
+      {
+        CHECK(more.number_of_iterations > a.number_of_iterations);
+        CHECK(less.number_of_iterations < a.number_of_iterations);
+      }
+      else
+      {
+        CHECK(more.lambda < a.lambda);
+        CHECK(less.lambda > a.lambda);
+      }
+      // a value given is returned as given
+      CHECK(MD::automatic_parameters(noisy, np.number_of_iterations(7)).number_of_iterations == 7);
+      CHECK(MD::automatic_parameters(noisy, np.lambda(0.5)).lambda == 0.5);
+    }
+  // the plain Scheme I defaults: more iterations on more noise
+  Mesh noisier = truth;
+  MD::add_noise(noisier, MD::Noise::gaussian, 0.8, 7);
+  CHECK(MD::automatic_parameters(noisier).number_of_iterations >
+        MD::automatic_parameters(noisy).number_of_iterations);
+  for(double bad : {0.0, -1.0, 1000.0, std::numeric_limits<double>::quiet_NaN()})
+  {
+    Mesh m = noisy;
+    bool threw = false;
+    try { MD::denoise_mesh(m, params::strength(bad)); }
+    catch(const std::invalid_argument&) { threw = true; }
+    CHECK(threw);
+    CHECK(m.point(*vertices(m).begin()) == noisy.point(*vertices(noisy).begin()));
   }
   return 0;
 }

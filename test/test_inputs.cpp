@@ -399,7 +399,9 @@ TEST_CASE(holes_components_seams_and_pinched_vertices)
 
   for(const MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
   {
-    const auto np = params::sigma_s(0.35).sigma_c(sigma_c).scheme(scheme);
+    // every parameter given: the automatic ones are chosen per mesh, from its own noise level
+    const auto np = params::sigma_s(0.35).sigma_c(sigma_c).scheme(scheme).number_of_iterations(5)
+                      .lambda(0.01);
     Mesh w = whole, c = copy_alone, h = holed_alone;
     MD::denoise_mesh(w, np);
     MD::denoise_mesh(c, np);

@@ -47,7 +47,8 @@ struct Options
   std::optional<double> sigma_s, sigma_c, radius;
   std::optional<long> normal_iterations;
   std::optional<long> vertex_iterations;
-  double lambda = MD::internal::default_lambda;
+  std::optional<double> lambda;
+  double strength = 1;
   std::optional<MD::Face_neighborhood> neighborhood;
   std::optional<bool> interleave;
   bool recompute_weights = MD::internal::default_recompute_weights;
@@ -68,8 +69,8 @@ void print_help(std::ostream& os)
         "  --scheme local|global     normal filter: iterative (Scheme I) or one global solve\n"
         "                            (Scheme II) [local]\n"
         "  --sigma-s S               range width on normal (or guidance) differences, > 0\n"
-        "                            [automatic: 0.8 x mean normal difference of edge-adjacent\n"
-        "                            faces + 0.1, clamped to [0.2, 0.6]; guided "
+        "                            [automatic: 0.4, or 0.6 from a noise level of 0.5 on;\n"
+        "                            guided "
      << MD::internal::guided_sigma_s << "]\n"
         "  --sigma-c C               spatial width, in mesh units, > 0\n"
         "                            [automatic: mean centroid distance of edge-adjacent faces]\n"
@@ -79,12 +80,17 @@ void print_help(std::ostream& os)
         "                            'patch' alone runs the guided method with its defaults,\n"
         "                            given as 'guided' below [none]\n"
         "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
-        "                            [" << MD::internal::default_normal_iterations << "; guided "
-     << MD::internal::guided_normal_iterations << "]\n"
+        "                            [automatic: from the noise level v (printed), the value\n"
+        "                            of 1 2 3 5 7 10 14 20 30 40 nearest to 19 x S x v^0.8;\n"
+        "                            guided " << MD::internal::guided_normal_iterations << " x S]\n"
         "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
         "                            [" << MD::internal::default_vertex_iterations << "; guided, local scheme "
      << MD::internal::guided_vertex_iterations << "]\n"
-        "  --lambda L                data weight of the global scheme, in (0, 1] [" << d.lambda << "]\n"
+        "  --lambda L                data weight of the global scheme, in (0, 1]\n"
+        "                            [automatic: 0.0003 / (S x v^2) within [0.0003, 0.1];\n"
+        "                            guided " << MD::internal::default_lambda << " / S]\n"
+        "  --strength S              more (S > 1) or less (S < 1) smoothing than the automatic\n"
+        "                            amount: scales K, or divides lambda, in (0, 100] [1]\n"
         "  --neighborhood vertex|edge|radius  faces sharing a vertex, an edge, or within a radius\n"
         "                            [vertex; guided radius]\n"
         "  --radius R                radius of --neighborhood radius, in mesh units, > 0\n"
@@ -178,7 +184,7 @@ auto parameters_of(const Options& o, const Resolved& r, double sigma_s, double s
     .recompute_weights(o.recompute_weights)
     .interleave_vertex_updates(r.interleave)
     .repair_fold_overs(o.repair_fold_overs)
-    .lambda(o.lambda);
+    .lambda(*o.lambda);
 }
 
 const char* name_of(MD::Face_neighborhood n)
@@ -210,6 +216,7 @@ std::optional<Options> parse(int argc, char** argv)
     else if(a == "--normal-iterations") o.normal_iterations = parse_long(a, value());
     else if(a == "--vertex-iterations") o.vertex_iterations = parse_long(a, value());
     else if(a == "--lambda") o.lambda = parse_double(a, value());
+    else if(a == "--strength") o.strength = parse_double(a, value());
     else if(a == "--neighborhood")
       o.neighborhood = parse_choice<MD::Face_neighborhood>(
         a, value(), {{"vertex", MD::Face_neighborhood::vertex},
@@ -267,7 +274,7 @@ double seconds_since(Clock::time_point t)
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-int run(const Options& o)
+int run(Options o)
 {
 #if defined(CGAL_LINKED_WITH_TBB)
   std::optional<tbb::global_control> limit;
@@ -308,12 +315,18 @@ int run(const Options& o)
               << " triangles\n";
 
   t = Clock::now();
-  const Resolved r = resolve(o);
+  Resolved r = resolve(o);
+  const bool lambda_given = bool(o.lambda);
   const bool guided = o.guidance != MD::Guidance::none;
-  const MD::Automatic_sigmas automatic = MD::automatic_sigmas<Concurrency>(mesh);
-  const double sigma_s =
-    o.sigma_s ? *o.sigma_s : (guided ? MD::internal::guided_sigma_s : automatic.sigma_s);
+  // what the library chooses for this mesh; each option given replaces its value
+  const MD::Automatic_parameters automatic = MD::automatic_parameters<Concurrency>(
+    mesh, MD::parameters::guidance(o.guidance).scheme(o.scheme).strength(o.strength));
+  const double sigma_s = o.sigma_s ? *o.sigma_s : automatic.sigma_s;
   const double sigma_c = o.sigma_c ? *o.sigma_c : automatic.sigma_c;
+  if(!o.normal_iterations)
+    r.normal_iterations = long(automatic.number_of_iterations);
+  if(!o.lambda)
+    o.lambda = automatic.lambda;
   const bool radius = r.neighborhood == MD::Face_neighborhood::radius;
   const double radius_used =
     o.radius ? *o.radius : MD::internal::guided_radius_factor * automatic.sigma_c;
@@ -322,6 +335,7 @@ int run(const Options& o)
   std::cout << std::defaultfloat << std::setprecision(6)
             << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)")
             << (guided ? ", guided by patches" : "") << "\n"
+            << "noise      level " << automatic.noise_level << " mean edge lengths (estimated)\n"
             << "parameters guidance=" << (guided ? "patch" : "none")
             << " sigma_s=" << sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))
             << " sigma_c=" << sigma_c << (o.sigma_c ? "" : " (automatic)")
@@ -330,12 +344,16 @@ int run(const Options& o)
     std::cout << " radius=" << radius_used << (o.radius ? "" : " (automatic)");
   if(local)
     std::cout << " normal_iterations=" << r.normal_iterations
+              << (o.normal_iterations ? "" : " (automatic)")
               << " recompute_weights=" << (o.recompute_weights ? "yes" : "no");
   else
-    std::cout << " lambda=" << o.lambda;
+    std::cout << " lambda=" << *o.lambda << (lambda_given ? "" : " (automatic)");
   std::cout << " interleave=" << (r.interleave ? "yes" : "no")
             << " vertex_iterations=" << r.vertex_iterations
-            << " repair_fold_overs=" << (o.repair_fold_overs ? "yes" : "no") << "\n";
+            << " repair_fold_overs=" << (o.repair_fold_overs ? "yes" : "no");
+  if(o.strength != 1)
+    std::cout << " strength=" << o.strength;
+  std::cout << "\n";
   const std::size_t folded_before = MD::count_folded_faces(mesh);
 
   // no two faces share an edge: the spatial term is irrelevant, any width will do
@@ -370,7 +388,7 @@ int run(const Options& o)
   const double t_write = seconds_since(t);
 
   std::cout << std::fixed << std::setprecision(3)
-            << "time       read " << t_read << " s, automatic sigmas " << t_sigma << " s, denoise "
+            << "time       read " << t_read << " s, automatic parameters " << t_sigma << " s, denoise "
             << t_denoise << " s, write " << t_write << " s\n"
             << "output     " << o.output << "\n";
   return 0;

@@ -4,6 +4,7 @@
 #ifndef CGAL_MESH_DENOISING_DENOISE_MESH_H
 #define CGAL_MESH_DENOISING_DENOISE_MESH_H
 
+#include <CGAL/Mesh_denoising/automatic_parameters.h>
 #include <CGAL/Mesh_denoising/filter_face_normals.h>
 #include <CGAL/Mesh_denoising/update_vertex_positions.h>
 #include <CGAL/Mesh_denoising/internal/schedule.h>
@@ -72,8 +73,9 @@ bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::defa
   using CGAL::parameters::is_default_parameter;
 
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
-  const internal::Settings s = internal::read_settings(np);
+  internal::Settings s = internal::read_settings(np);
   internal::Problem p = internal::read_problem(tm, s, np, true, exec);
+  internal::resolve_automatic(p, s, exec);
   auto solver = internal::choose_solver(np);
   std::vector<internal::Vec3> x, normals;
   if(!internal::denoise(p, s, solver, x, normals, internal::Progress{&p.callback}, exec))

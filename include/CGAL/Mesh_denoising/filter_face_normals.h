@@ -42,9 +42,9 @@ auto choose_solver(const NamedParameters& np)
 /// The widths that the filters use when none is given, measured on the input mesh.
 struct Automatic_sigmas
 {
-  /// \f$ \sigma_s = \min(0.6, \max(0.2, 0.8\,\bar d + 0.1)) \f$, where \f$ \bar d \f$ is the mean
-  /// of \f$ \|n_i - n_j\| \f$ over the pairs of faces sharing an edge: the noisier the normals,
-  /// the wider the range Gaussian. Chosen with the benchmark suite (doc/results.md).
+  /// \f$ \sigma_s \f$: 0.4, or 0.6 where the noise level of the input
+  /// (`estimate_noise_level()`) is 0.5 mean edge lengths or more. Chosen with the benchmark
+  /// suite (doc/results.md, "Automatic parameters").
   double sigma_s = 0;
   /// \f$ \sigma_c \f$: the mean distance between the centroids of the pairs of faces sharing
   /// an edge (Zheng et al., Sec. 3); 0 if no two faces share an edge.
@@ -75,7 +75,8 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
                                                exec);
   const internal::Edge_adjacent_statistics e =
     internal::edge_adjacent_statistics(p.mesh, centroids, normals, exec);
-  return {internal::automatic_sigma_s(e), e.mean_centroid_distance};
+  return {internal::automatic_sigma_s(internal::estimate_noise_level(p.mesh, exec)),
+          e.mean_centroid_distance};
 }
 
 /*!
@@ -115,8 +116,8 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
                             (Eq. 4): the main control. Larger values smooth more and keep fewer
                             features. Typical range 0.2 to 0.6.}
       \cgalParamType{`double`, positive}
-      \cgalParamDefault{`automatic_sigmas(tm).sigma_s`, which grows with the noise of the input
-                        normals; with guidance, 0.28}
+      \cgalParamDefault{`automatic_sigmas(tm).sigma_s` (0.4, or 0.6 on strong noise); with
+                        guidance, 0.28}
     \cgalParamNEnd
     \cgalParamNBegin{sigma_c}
       \cgalParamDescription{width \f$ \sigma_c \f$ of the spatial Gaussian on the centroid distance
@@ -127,7 +128,8 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
     \cgalParamNBegin{number_of_iterations}
       \cgalParamDescription{number \f$ K \f$ of normal iterations}
       \cgalParamType{an integer from 0 to 100000}
-      \cgalParamDefault{5; with guidance, 30}
+      \cgalParamDefault{chosen from the noise level of the input, times `strength`
+                        (`automatic_parameters()`); with guidance, 30 (times `strength`)}
     \cgalParamNEnd
     \cgalParamNBegin{face_neighborhood}
       \cgalParamDescription{the neighbourhood \f$ N(i) \f$: faces sharing an edge
@@ -169,6 +171,16 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
                      `x()`, `y()` and `z()`; no vector may be zero or have a NaN or infinite
                      coordinate}
       \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{strength}
+      \cgalParamDescription{scales the automatic amount of smoothing: the number of iterations
+                            (local scheme) is \f$ s \f$ times what the noise level asks for, to
+                            the nearest value of the ladder of `automatic_parameters()`, and
+                            \f$ \lambda \f$ (global scheme) is divided by \f$ s \f$; no effect
+                            on a value given. 2 smooths more, 0.5 less (doc/results.md gives
+                            what they measure).}
+      \cgalParamType{`double`, in (0, 100]}
+      \cgalParamDefault{1}
     \cgalParamNEnd
     \cgalParamNBegin{recompute_weights}
       \cgalParamDescription{if `true`, the range weights are measured on the current normals at
@@ -216,8 +228,10 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
                                const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
-  const internal::Settings s = internal::read_settings(np);
-  const internal::Problem p = internal::read_problem(tm, s, np, true, exec);
+  internal::Settings s = internal::read_settings(np);
+  s.scheme = Scheme::local;
+  internal::Problem p = internal::read_problem(tm, s, np, true, exec);
+  internal::resolve_automatic(p, s, exec);
   std::vector<internal::Vec3> normals;
   internal::Progress progress{&p.callback};
   if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
@@ -258,7 +272,8 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
       \cgalParamDescription{the weight \f$ \lambda \f$ of the data term. Smaller values smooth
                             more; the paper uses 0.0001 to 0.15.}
       \cgalParamType{`double` in (0, 1]}
-      \cgalParamDefault{0.01}
+      \cgalParamDefault{chosen from the noise level of the input, divided by `strength`
+                        (`automatic_parameters()`); with guidance, 0.01 (divided by `strength`)}
     \cgalParamNEnd
     \cgalParamNBegin{sparse_linear_solver}
       \cgalParamDescription{the solver of the symmetric positive definite system}
@@ -280,8 +295,10 @@ bool filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_norma
                                 const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
-  const internal::Settings s = internal::read_settings(np);
-  const internal::Problem p = internal::read_problem(tm, s, np, true, exec);
+  internal::Settings s = internal::read_settings(np);
+  s.scheme = Scheme::global;
+  internal::Problem p = internal::read_problem(tm, s, np, true, exec);
+  internal::resolve_automatic(p, s, exec);
   auto solver = internal::choose_solver(np);
   std::vector<internal::Vec3> normals;
   internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, p.guide(), solver,

@@ -27,14 +27,6 @@ struct Normal_field
   std::vector<double> areas;  // sampling weights zeta_ij = S_j
 };
 
-// sigma_s when the caller gives none: it grows with the noise, measured as the mean normal
-// difference d of edge-adjacent faces, sigma_s = clamp(0.8 d + 0.1, 0.2, 0.6). The rule and its
-// constants come from the benchmark suite (doc/results.md); [0.2, 0.6] is the paper's range.
-inline double automatic_sigma_s(const Edge_adjacent_statistics& e)
-{
-  return std::min(0.6, std::max(0.2, 0.8 * e.mean_normal_difference + 0.1));
-}
-
 // The local scheme keeps its weights in single precision, as precise as the exponentials they come
 // from, so that an iteration streams fewer bytes.
 using Local_weight = float;

@@ -9,6 +9,7 @@
 #include <CGAL/Mesh_denoising/parameters.h>
 
 #include <CGAL/Mesh_denoising/internal/global_filter.h>
+#include <CGAL/Mesh_denoising/internal/noise_level.h>
 #include <CGAL/Mesh_denoising/internal/vertex_update.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -60,6 +61,9 @@ struct Settings
   double neighborhood_radius = 0; // 0: guided_radius_factor mean centroid distances
   bool interleave = false;
   bool repair_fold_overs = default_repair_fold_overs;
+  // what the caller left to the defaults that depend on the mesh (resolve_automatic)
+  bool sigma_s_given = false, iterations_given = false, lambda_given = false;
+  double strength = 1; // scales the automatic amount of smoothing
 
   Vertex_update vertex_update() const
   {
@@ -125,6 +129,13 @@ Settings read_settings(const NamedParameters& np)
                                   guided && s.scheme == Scheme::local);
 
   const bool sigma_s_given = !is_default_parameter<NamedParameters, internal_np::sigma_s_t>::value;
+  s.sigma_s_given = sigma_s_given;
+  s.iterations_given =
+    !is_default_parameter<NamedParameters, CGAL::internal_np::number_of_iterations_t>::value;
+  s.lambda_given = !is_default_parameter<NamedParameters, internal_np::lambda_t>::value;
+  s.strength = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::strength), 1.0));
+  if(!(s.strength > 0) || !std::isfinite(s.strength) || s.strength > 100)
+    bad_parameter("strength", "must be in (0, 100]", s.strength);
   if(sigma_s_given && (!(s.sigma_s > 0) || !std::isfinite(s.sigma_s)))
     bad_parameter("sigma_s", "must be positive and finite", s.sigma_s);
   const bool sigma_c_given = !is_default_parameter<NamedParameters, internal_np::sigma_c_t>::value;
@@ -162,6 +173,7 @@ struct Problem
   double sigma_s = 0; // the values used: the caller's, or the automatic ones
   double sigma_c = 0;
   double radius = 0;  // of a radius neighbourhood
+  double noise_level = -1; // estimate_noise_level, where an automatic choice needed it
   bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
   Guide_kind guide_kind = Guide_kind::normals;
   std::vector<Vec3> guidance_field; // guidance_normal_map, unit vectors
@@ -232,7 +244,7 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   // pass as a neighbourhood of faces sharing an edge or a vertex.
   const bool radius = s.neighborhood == Face_neighborhood::radius;
   const bool patch = s.guide == Guide_kind::patch;
-  const bool need_sums = !(s.sigma_s > 0 && s.sigma_c > 0) || (radius && !(s.neighborhood_radius > 0));
+  const bool need_sums = !(s.sigma_c > 0) || (radius && !(s.neighborhood_radius > 0));
   Edge_sums sums;
   if(!radius)
     f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
@@ -245,7 +257,9 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
                   : face_neighbors(p.mesh, true, exec, radius && need_sums ? &sums : nullptr,
                                    &f.centroids, &f.normals);
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
-  p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(e);
+  if(!(s.sigma_s > 0)) // the plain filter's automatic width, from the noise level
+    p.noise_level = estimate_noise_level(p.mesh, exec);
+  p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(p.noise_level);
   p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
   if(!(p.sigma_c > 0))
     p.sigma_c = 1; // no two faces share an edge: the spatial term is irrelevant
@@ -260,6 +274,39 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   if(patch)
     p.patches = make_patches(p.mesh, std::move(vertex_nb), exec);
   return p;
+}
+
+// The amount of smoothing, where the caller did not give it, from the noise level nu of the
+// input (estimate_noise_level, measured once) and the caller's strength s (read_problem has
+// chosen sigma_s already):
+// - plain filter, Scheme I: K = the ladder value nearest to s * 19 nu^0.8;
+// - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
+// - guided: K = 30 s rounds (at least 1), or lambda = 0.01 / s.
+// Fitted with the benchmark suite (doc/results.md, "Automatic parameters").
+inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
+{
+  const bool local = s.scheme == Scheme::local;
+  const bool plain = s.guide == Guide_kind::normals;
+  const bool need_nu = plain && (local ? !s.iterations_given : !s.lambda_given);
+  if(need_nu && p.noise_level < 0)
+    p.noise_level = estimate_noise_level(p.mesh, exec);
+  if(plain && local)
+  {
+    if(!s.iterations_given)
+      s.normal_iterations = automatic_normal_iterations(p.noise_level, s.strength);
+  }
+  else if(plain)
+  {
+    if(!s.lambda_given)
+      s.lambda = automatic_lambda(p.noise_level, s.strength);
+  }
+  else if(local)
+  {
+    if(!s.iterations_given)
+      s.normal_iterations = std::max(1u, unsigned(std::lround(guided_normal_iterations * s.strength)));
+  }
+  else if(!s.lambda_given)
+    s.lambda = std::min(1.0, default_lambda / s.strength);
 }
 
 template <typename TriangleMesh, typename FaceIndexMap, typename FaceNormalMap>

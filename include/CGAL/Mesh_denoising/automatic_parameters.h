@@ -1,0 +1,117 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// What denoise_mesh chooses for a mesh when the caller leaves a parameter to its default, and
+// the noise estimate those choices come from.
+
+#ifndef CGAL_MESH_DENOISING_AUTOMATIC_PARAMETERS_H
+#define CGAL_MESH_DENOISING_AUTOMATIC_PARAMETERS_H
+
+#include <CGAL/Mesh_denoising/filter_face_normals.h>
+
+namespace CGAL {
+namespace Mesh_denoising {
+
+/// \ingroup PkgMeshDenoisingRef
+/// Every parameter `denoise_mesh()` uses for a mesh, the caller's where given, otherwise the
+/// default chosen for this mesh.
+struct Automatic_parameters
+{
+  /// the noise estimate the automatic amount of smoothing comes from, in mean edge lengths
+  /// (`estimate_noise_level()`)
+  double noise_level = 0;
+  Scheme scheme = Scheme::local;
+  Guidance guidance = Guidance::none; ///< `Guidance::none` also with a `guidance_normal_map`
+  Face_neighborhood face_neighborhood = Face_neighborhood::vertex;
+  double neighborhood_radius = 0; ///< of `Face_neighborhood::radius`; 0 for the others
+  double sigma_s = 0;
+  double sigma_c = 0;
+  unsigned number_of_iterations = 0; ///< Scheme I: normal iterations, or rounds if interleaved
+  double lambda = 0;                 ///< Scheme II
+  unsigned number_of_vertex_iterations = 0;
+  bool interleave_vertex_updates = false;
+  bool recompute_weights = false;
+  bool repair_fold_overs = false;
+  double strength = 1;
+};
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Estimates the noise of `tm` from its vertices alone, in units of the mean edge length: at
+  each vertex that is free to move (not on an open boundary, not constrained), a quadric height
+  field is fitted by least squares to the other vertices of its 2-ring, in the frame of the
+  vertex normal, and the level is the median distance of the vertices from their fitted
+  quadrics, divided by 0.6745 (the standard deviation, for Gaussian residuals). A quadric
+  follows curvature, which a plane would count as noise; the median ignores the few vertices on
+  sharp edges and corners. At most 100000 vertices are measured, evenly spaced in index order.
+  On the benchmark's clean models it reads under 0.03; with Gaussian noise of level k in random
+  directions (`add_noise()`), 0.5 k to 1.0 k, depending on the model (doc/results.md).
+
+  Deterministic, the same for any number of threads, and invariant to scale. 0 if no vertex can
+  be measured.
+
+  \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`, `vertex_is_constrained_map`
+  \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+double estimate_noise_level(const TriangleMesh& tm,
+                            const NamedParameters& np = parameters::default_values())
+{
+  const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
+  internal::Problem p = internal::read_problem(tm, internal::Settings(), np, false, exec);
+  return internal::estimate_noise_level(p.mesh, exec);
+}
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Returns every parameter that `denoise_mesh(tm, np)` would use: those `np` gives, and for the
+  others the defaults, some of which `denoise_mesh()` chooses from the mesh. From the noise
+  level \f$ \nu \f$ (`estimate_noise_level()`) and the `strength` \f$ s \f$ (default 1):
+  - plain filter: `sigma_s` is 0.4, or 0.6 from \f$ \nu = 0.5 \f$ on;
+  - plain filter, Scheme I: `number_of_iterations` is the value of the ladder 1, 2, 3, 5, 7,
+    10, 14, 20, 30, 40 nearest in ratio to \f$ 19\, s\, \nu^{0.8} \f$;
+  - plain filter, Scheme II: \f$ \lambda = 0.0003 / (s \nu^2) \f$, within [0.0003, 0.1];
+  - guided (`Guidance::patch`): \f$ 30 s \f$ rounds (at least 1), or \f$ \lambda = 0.01 / s \f$.
+
+  The rule was fitted with the benchmark suite on 9 of its 13 clean models; doc/results.md
+  ("Automatic parameters") gives its results against the best-tuned ones, the 4 held-out models
+  apart. Any parameter given in `np` is returned as given.
+
+  \param np as for `denoise_mesh()`
+  \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
+  \throws `std::invalid_argument` for a parameter out of range, as `denoise_mesh()`.
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+Automatic_parameters automatic_parameters(const TriangleMesh& tm,
+                                          const NamedParameters& np = parameters::default_values())
+{
+  const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
+  internal::Settings s = internal::read_settings(np);
+  internal::Problem p = internal::read_problem(tm, s, np, true, exec);
+  internal::resolve_automatic(p, s, exec);
+  Automatic_parameters a;
+  a.noise_level = p.noise_level >= 0 ? p.noise_level : internal::estimate_noise_level(p.mesh, exec);
+  a.scheme = s.scheme;
+  a.guidance = s.guide == internal::Guide_kind::patch ? Guidance::patch : Guidance::none;
+  a.face_neighborhood = s.neighborhood;
+  a.neighborhood_radius = s.neighborhood == Face_neighborhood::radius ? p.radius : 0.0;
+  a.sigma_s = p.sigma_s;
+  a.sigma_c = p.sigma_c;
+  a.number_of_iterations = s.normal_iterations;
+  a.lambda = s.lambda;
+  a.number_of_vertex_iterations = s.vertex_iterations;
+  a.interleave_vertex_updates = s.interleave;
+  a.recompute_weights = s.recompute_weights;
+  a.repair_fold_overs = s.repair_fold_overs;
+  a.strength = s.strength;
+  return a;
+}
+
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_AUTOMATIC_PARAMETERS_H

@@ -1,0 +1,181 @@
+// Copyright (c) 2026 The Mesh_denoising authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// An estimate of the noise of a mesh from its vertices alone, and the amount of smoothing the
+// defaults choose from it.
+
+#ifndef CGAL_MESH_DENOISING_INTERNAL_NOISE_LEVEL_H
+#define CGAL_MESH_DENOISING_INTERNAL_NOISE_LEVEL_H
+
+#include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
+#include <CGAL/Mesh_denoising/internal/parallel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_denoising {
+namespace internal {
+
+// Solves the symmetric positive definite 6 x 6 system A c = b in place (Cholesky, lower half of
+// A used). Returns false if A is not positive definite to working precision.
+inline bool solve_spd6(std::array<double, 36>& A, std::array<double, 6>& b)
+{
+  double largest = 0;
+  for(int i = 0; i < 6; ++i)
+    largest = std::max(largest, A[7 * i]);
+  const double floor = 1e-10 * largest;
+  for(int j = 0; j < 6; ++j)
+  {
+    double d = A[7 * j];
+    for(int k = 0; k < j; ++k)
+      d -= A[6 * j + k] * A[6 * j + k];
+    if(!(d > floor))
+      return false;
+    d = std::sqrt(d);
+    A[7 * j] = d;
+    for(int i = j + 1; i < 6; ++i)
+    {
+      double s = A[6 * i + j];
+      for(int k = 0; k < j; ++k)
+        s -= A[6 * i + k] * A[6 * j + k];
+      A[6 * i + j] = s / d;
+    }
+  }
+  for(int i = 0; i < 6; ++i) // L y = b
+  {
+    double s = b[i];
+    for(int k = 0; k < i; ++k)
+      s -= A[6 * i + k] * b[k];
+    b[i] = s / A[7 * i];
+  }
+  for(int i = 5; i >= 0; --i) // L^T c = y
+  {
+    double s = b[i];
+    for(int k = i + 1; k < 6; ++k)
+      s -= A[6 * k + i] * b[k];
+    b[i] = s / A[7 * i];
+  }
+  return true;
+}
+
+// The noise level of `m`, in mean edge lengths: at each free vertex v (not on an open boundary,
+// not constrained) a quadric height field h = a u^2 + b uv + c v^2 + d u + e v + f is fitted by
+// least squares to the other vertices of its 2-ring, in the frame of v's area-weighted normal,
+// and |f| is how far v lies off the surface its neighbours describe; the level is the median
+// of |f| over the vertices, divided by 0.6745 (for Gaussian residuals, the standard deviation).
+// A quadric follows curvature, which a plane would count as noise; the median ignores the few
+// vertices at sharp edges and corners, where no quadric fits. At most `samples` vertices are
+// measured, evenly spaced in index order. The same for any number of threads, and invariant to
+// scale. 0 if no vertex can be measured.
+inline double estimate_noise_level(const Flat_mesh& m, const Execution& exec = {},
+                                   std::size_t samples = 100000)
+{
+  const std::size_t nv = m.number_of_vertices();
+  if(nv == 0 || m.number_of_faces() == 0)
+    return 0;
+  double edge_sum = 0;
+  for(const auto& t : m.faces)
+    for(int k = 0; k < 3; ++k)
+      edge_sum += std::sqrt(squared_length(m.points[t[k]] - m.points[t[(k + 1) % 3]]));
+  const double mel = edge_sum / double(3 * m.number_of_faces());
+  if(!(mel > 0) || !std::isfinite(1.0 / mel))
+    return 0;
+  const std::size_t count = std::min(nv, std::max<std::size_t>(samples, 1));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> residual(count, nan);
+  for_blocks(exec, count, [&](std::size_t begin, std::size_t end) {
+    std::vector<Index> ring;
+    for(std::size_t s = begin; s < end; ++s)
+    {
+      const Index v = Index(count == nv ? s : (s * nv) / count);
+      if(m.is_fixed[v])
+        continue;
+      // the 1-ring, then the 2-ring, each vertex once (rings are a few dozen vertices)
+      ring.clear();
+      const auto add = [&ring, v](Index u) {
+        if(u != v && std::find(ring.begin(), ring.end(), u) == ring.end())
+          ring.push_back(u);
+      };
+      Vec3 n{};
+      for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+      {
+        const auto& t = m.faces[m.vertex_faces.items[k]];
+        n += cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
+        for(Index u : t)
+          add(u);
+      }
+      const std::size_t one_ring = ring.size();
+      for(std::size_t q = 0; q < one_ring; ++q)
+        for(Index k = m.vertex_faces.begin(ring[q]); k < m.vertex_faces.end(ring[q]); ++k)
+          for(Index u : m.faces[m.vertex_faces.items[k]])
+            add(u);
+      if(ring.size() < 9 || !normalize(n))
+        continue;
+      Vec3 e1 = cross(n, std::abs(n.x) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0});
+      normalize(e1);
+      const Vec3 e2 = cross(n, e1);
+      std::array<double, 36> A{};
+      std::array<double, 6> b{};
+      for(Index u : ring)
+      {
+        const Vec3 d = (1.0 / mel) * (m.points[u] - m.points[v]);
+        const double x = dot(d, e1), y = dot(d, e2), h = dot(d, n);
+        const double phi[6] = {x * x, x * y, y * y, x, y, 1.0};
+        for(int i = 0; i < 6; ++i)
+        {
+          for(int j = 0; j <= i; ++j)
+            A[6 * i + j] += phi[i] * phi[j];
+          b[i] += phi[i] * h;
+        }
+      }
+      if(solve_spd6(A, b) && std::isfinite(b[5]))
+        residual[s] = std::abs(b[5]);
+    }
+  });
+  residual.erase(std::remove_if(residual.begin(), residual.end(),
+                                [](double r) { return std::isnan(r); }),
+                 residual.end());
+  if(residual.empty())
+    return 0;
+  auto mid = residual.begin() + residual.size() / 2;
+  std::nth_element(residual.begin(), mid, residual.end());
+  return *mid / 0.6745;
+}
+
+// The amount of smoothing the defaults choose from the noise level `nu` (estimate_noise_level)
+// and the caller's `strength`, fitted with the benchmark suite on the models that are not held
+// out (doc/results.md, "Automatic parameters").
+constexpr unsigned iteration_ladder[] = {1, 2, 3, 5, 7, 10, 14, 20, 30, 40};
+
+// sigma_s of the plain filter, when the caller gives none: 0.4, or 0.6 from nu = 0.5 on.
+inline double automatic_sigma_s(double nu) { return nu < 0.5 ? 0.4 : 0.6; }
+
+// Scheme I, plain filter: the value of the ladder nearest (in ratio) to strength * 19 nu^0.8.
+inline unsigned automatic_normal_iterations(double nu, double strength)
+{
+  const double want = strength * 19.0 * std::pow(std::max(nu, 0.0), 0.8);
+  unsigned best = iteration_ladder[0];
+  for(unsigned k : iteration_ladder)
+    if(std::abs(std::log(double(k)) - std::log(std::max(want, 0.5))) <
+       std::abs(std::log(double(best)) - std::log(std::max(want, 0.5))))
+      best = k;
+  return best;
+}
+
+// Scheme II: lambda = 0.0003 / (strength nu^2), within [0.0003, 0.1] (the smaller lambda, the
+// smoother).
+inline double automatic_lambda(double nu, double strength)
+{
+  const double l = 0.0003 / std::max(strength * nu * nu, 1e-12);
+  return std::min(0.1, std::max(0.0003, l));
+}
+
+} // namespace internal
+} // namespace Mesh_denoising
+} // namespace CGAL
+
+#endif // CGAL_MESH_DENOISING_INTERNAL_NOISE_LEVEL_H
