@@ -72,7 +72,7 @@ inline bool solve_spd6(std::array<double, 36>& A, std::array<double, 6>& b)
 // measured, evenly spaced in index order. The same for any number of threads, and invariant to
 // scale. 0 if no vertex can be measured.
 inline double estimate_noise_level(const Flat_mesh& m, const Execution& exec = {},
-                                   std::size_t samples = 100000)
+                                   std::size_t samples = 20000)
 {
   const std::size_t nv = m.number_of_vertices();
   if(nv == 0 || m.number_of_faces() == 0)
@@ -89,16 +89,21 @@ inline double estimate_noise_level(const Flat_mesh& m, const Execution& exec = {
   std::vector<double> residual(count, nan);
   for_blocks(exec, count, [&](std::size_t begin, std::size_t end) {
     std::vector<Index> ring;
+    std::vector<Index> met(nv, Index(nv)); // per vertex: the last sample whose rings met it
     for(std::size_t s = begin; s < end; ++s)
     {
       const Index v = Index(count == nv ? s : (s * nv) / count);
       if(m.is_fixed[v])
         continue;
-      // the 1-ring, then the 2-ring, each vertex once (rings are a few dozen vertices)
+      // the 1-ring, then the 2-ring, each vertex once
       ring.clear();
-      const auto add = [&ring, v](Index u) {
-        if(u != v && std::find(ring.begin(), ring.end(), u) == ring.end())
+      met[v] = v;
+      const auto add = [&ring, &met, v](Index u) {
+        if(met[u] != v)
+        {
+          met[u] = v;
           ring.push_back(u);
+        }
       };
       Vec3 n{};
       for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
