@@ -1,6 +1,6 @@
 // Denoises a noisy mesh and compares it with its clean version (same vertices and faces):
 //   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S (automatic)] [--normal-iterations K]
-//                [--vertex-iterations T] [--lambda L] [--neighborhood vertex|edge]
+//                [--vertex-iterations T] [--lambda L] [--strength S] [--neighborhood vertex|edge]
 //                [--recompute-weights | --fixed-weights] [--prevent-inversions]
 //                [--solver cg|eigen-cg|ldlt] [--repeat N] [--guidance none|patch|oracle]
 //                [--neighborhood vertex|edge|radius] [--radius R] [--interleave 0|1]
@@ -14,7 +14,7 @@
 //   (open-boundary vertices constrained; with --cgal-sharp-angle A, the edges whose dihedral
 //   angle exceeds A degrees too, from detect_sharp_edges), the alternative to the fold-over
 //   repair that doc/results.md compares it with.
-// Prints one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
+// Prints the noise level estimate, then one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
 // time of the library call (no I/O) over N runs.
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -65,7 +65,8 @@ int main(int argc, char** argv)
   std::string guidance = "none", output;
   double radius = 0, sharp_angle = 0;
   int relaxation = 0;
-  bool k_given = false, t_given = false, sigma_given = false, nb_given = false;
+  bool k_given = false, t_given = false, sigma_given = false, nb_given = false, lambda_given = false;
+  double strength = 1;
   bool recompute = MD::internal::default_recompute_weights, prevent = false, repair = true;
   for(int i = 3; i < argc; ++i)
   {
@@ -78,7 +79,8 @@ int main(int argc, char** argv)
     else if(a == "--radius") radius = std::atof(next().c_str());
     else if(a == "--interleave") interleave = std::atoi(next().c_str());
     else if(a == "--vertex-iterations") { T = std::atoi(next().c_str()); t_given = true; }
-    else if(a == "--lambda") lambda = std::atof(next().c_str());
+    else if(a == "--lambda") { lambda = std::atof(next().c_str()); lambda_given = true; }
+    else if(a == "--strength") strength = std::atof(next().c_str());
     else if(a == "--neighborhood") { neighborhood = next(); nb_given = true; }
     else if(a == "--recompute-weights") recompute = true;
     else if(a == "--fixed-weights") recompute = false;
@@ -92,21 +94,25 @@ int main(int argc, char** argv)
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
   const bool guided = guidance != "none";
-  // the library's own defaults for the method chosen, for what is not given
-  const MD::internal::Settings d = MD::internal::read_settings(
-    MD::parameters::guidance(guided ? MD::Guidance::patch : MD::Guidance::none)
-      .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local));
+  // the library's own choices for this mesh and the method chosen, for what is not given
+  const MD::Automatic_parameters d = MD::automatic_parameters(
+    noisy, MD::parameters::guidance(guided ? MD::Guidance::patch : MD::Guidance::none)
+             .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local)
+             .strength(strength));
   if(!(sigma_given && sigma_s > 0))
-    sigma_s = d.sigma_s > 0 ? d.sigma_s : MD::automatic_sigmas(noisy).sigma_s;
+    sigma_s = d.sigma_s;
   if(!k_given)
-    K = int(d.normal_iterations);
+    K = int(d.number_of_iterations);
+  if(!lambda_given)
+    lambda = d.lambda;
   if(!t_given)
-    T = int(d.vertex_iterations);
+    T = int(d.number_of_vertex_iterations);
   if(!nb_given)
-    neighborhood = d.neighborhood == MD::Face_neighborhood::radius ? "radius"
-                   : d.neighborhood == MD::Face_neighborhood::edge ? "edge" : "vertex";
+    neighborhood = d.face_neighborhood == MD::Face_neighborhood::radius ? "radius"
+                   : d.face_neighborhood == MD::Face_neighborhood::edge ? "edge" : "vertex";
   if(interleave < 0)
-    interleave = d.interleave ? 1 : 0;
+    interleave = d.interleave_vertex_updates ? 1 : 0;
+  std::printf("noise level %.4f\n", d.noise_level);
   std::vector<Kernel::Vector_3> oracle;
   for(auto f : faces(clean))
   {

@@ -1,6 +1,7 @@
-// Scheme I (local) on a CGAL::Surface_mesh: read, denoise, write, and count the folded faces
-// before and after (the vertex update unfolds them by default; repair_fold_overs(false) keeps
-// the plain update of Sun et al.).
+// Scheme I (local) on a CGAL::Surface_mesh: read, denoise with the parameters chosen for this
+// mesh (automatic_parameters tells which), write, and count the folded faces before and after
+// (the vertex update unfolds them by default; repair_fold_overs(false) keeps the plain update of
+// Sun et al.).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -27,10 +28,13 @@ int main(int argc, char** argv)
   }
 
   const std::size_t folded = MD::count_folded_faces(mesh);
-  MD::denoise_mesh(mesh, MD::parameters::scheme(MD::Scheme::local)
-                           .sigma_s(0.35)
-                           .number_of_iterations(5)
-                           .number_of_vertex_iterations(10));
+  // what the defaults choose for this mesh, from its estimated noise level; a parameter given,
+  // e.g. MD::parameters::number_of_iterations(10), or strength(2) for more smoothing, overrides
+  const MD::Automatic_parameters a = MD::automatic_parameters(mesh);
+  std::cout << "noise level " << a.noise_level << " mean edge lengths: sigma_s " << a.sigma_s
+            << ", " << a.number_of_iterations << " normal iterations, "
+            << a.number_of_vertex_iterations << " vertex iterations\n";
+  MD::denoise_mesh(mesh);
 
   if(!CGAL::IO::write_polygon_mesh(out, mesh, CGAL::parameters::stream_precision(17)))
     return 1;
