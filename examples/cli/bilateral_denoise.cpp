@@ -184,7 +184,7 @@ auto parameters_of(const Options& o, const Resolved& r, double sigma_s, double s
     .recompute_weights(o.recompute_weights)
     .interleave_vertex_updates(r.interleave)
     .repair_fold_overs(o.repair_fold_overs)
-    .lambda(*o.lambda);
+    .lambda(o.lambda.value_or(MD::internal::default_lambda)); // unset only when the options are checked
 }
 
 const char* name_of(MD::Face_neighborhood n)
