@@ -74,7 +74,7 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
   internal::compute_face_normals_and_centroids(p.mesh, p.mesh.points, normals, centroids, nullptr,
                                                exec);
   const internal::Edge_adjacent_statistics e =
-    internal::edge_adjacent_statistics(p.mesh, centroids, normals, exec);
+    internal::edge_adjacent_statistics(p.mesh, centroids, exec);
   return {internal::automatic_sigma_s(internal::estimate_noise_level(p.mesh, exec)),
           e.mean_centroid_distance};
 }

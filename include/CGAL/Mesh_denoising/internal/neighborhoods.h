@@ -21,21 +21,20 @@ namespace CGAL {
 namespace Mesh_denoising {
 namespace internal {
 
-// Sums over the faces that share an edge with one face, for the automatic widths.
+// Sums over the faces that share an edge with one face, for the automatic sigma_c and radius.
 struct Edge_sums
 {
-  std::vector<double> centroid_distance, normal_difference; // per face
+  std::vector<double> centroid_distance; // per face
   std::vector<Index> count;
 };
 
 // Face neighbourhoods N_I (shared edge) or N_II (shared vertex), the face itself excluded, in
 // increasing face index. Both are symmetric: j in N(i) iff i in N(j). If `sums` is given, it
-// receives, per face i, the sums of |c_i - c_j| and |n_i - n_j| over its edge neighbours j > i
-// (each edge-adjacent pair once), whatever neighbourhood is built.
+// receives, per face i, the sum of |c_i - c_j| over its edge neighbours j > i (each
+// edge-adjacent pair once), whatever neighbourhood is built.
 inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
                           const Execution& exec = {}, Edge_sums* sums = nullptr,
-                          const std::vector<Vec3>* centroids = nullptr,
-                          const std::vector<Vec3>* normals = nullptr)
+                          const std::vector<Vec3>* centroids = nullptr)
 {
   const std::size_t nf = m.number_of_faces();
   Csr n;
@@ -43,7 +42,6 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   if(sums)
   {
     sums->centroid_distance.assign(nf, 0.0);
-    sums->normal_difference.assign(nf, 0.0);
     sums->count.assign(nf, 0);
   }
   // The vertex -> faces rows copied behind one another, each closed by a mark above every face
@@ -134,15 +132,10 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
         n.offsets[i + 1] = Index(found.first);
         if(sums)
         {
-          double distance = 0, difference = 0;
+          double distance = 0;
           for(std::size_t k = 0; k < found.second; ++k)
-          {
-            const Index j = edge_items[k];
-            distance += std::sqrt(squared_length((*centroids)[i] - (*centroids)[j]));
-            difference += std::sqrt(squared_length((*normals)[i] - (*normals)[j]));
-          }
+            distance += std::sqrt(squared_length((*centroids)[i] - (*centroids)[edge_items[k]]));
           sums->centroid_distance[i] = distance;
-          sums->normal_difference[i] = difference;
           sums->count[i] = Index(found.second);
         }
       }
@@ -326,37 +319,31 @@ inline Csr edge_neighbors_from(const Flat_mesh& m, const Csr& vertex_nb, const E
 struct Edge_adjacent_statistics
 {
   double mean_centroid_distance = 0; // sigma_c when the caller gives none (Section 3)
-  double mean_normal_difference = 0; // mean |n_i - n_j|, a measure of the noise
 };
 
 // The means, from the per-face sums (added in face order, so that the result does not depend on
 // the number of threads).
 inline Edge_adjacent_statistics edge_adjacent_statistics(const Edge_sums& sums)
 {
-  double distance = 0, difference = 0;
+  double distance = 0;
   std::size_t count = 0;
   for(std::size_t i = 0; i < sums.count.size(); ++i)
   {
     distance += sums.centroid_distance[i];
-    difference += sums.normal_difference[i];
     count += sums.count[i];
   }
   Edge_adjacent_statistics e;
   if(count > 0)
-  {
     e.mean_centroid_distance = distance / double(count);
-    e.mean_normal_difference = difference / double(count);
-  }
   return e;
 }
 
 inline Edge_adjacent_statistics edge_adjacent_statistics(const Flat_mesh& m,
                                                          const std::vector<Vec3>& centroids,
-                                                         const std::vector<Vec3>& normals,
                                                          const Execution& exec = {})
 {
   Edge_sums sums;
-  face_neighbors(m, false, exec, &sums, &centroids, &normals);
+  face_neighbors(m, false, exec, &sums, &centroids);
   return edge_adjacent_statistics(sums);
 }
 

@@ -162,11 +162,11 @@ inline double automatic_sigma_s(double nu) { return nu < 0.5 ? 0.4 : 0.6; }
 // Scheme I, plain filter: the value of the ladder nearest (in ratio) to strength * 19 nu^0.8.
 inline unsigned automatic_normal_iterations(double nu, double strength)
 {
-  const double want = strength * 19.0 * std::pow(std::max(nu, 0.0), 0.8);
+  const double want = std::log(std::max(strength * 19.0 * std::pow(std::max(nu, 0.0), 0.8), 0.5));
+  const auto off = [want](unsigned k) { return std::abs(std::log(double(k)) - want); };
   unsigned best = iteration_ladder[0];
   for(unsigned k : iteration_ladder)
-    if(std::abs(std::log(double(k)) - std::log(std::max(want, 0.5))) <
-       std::abs(std::log(double(best)) - std::log(std::max(want, 0.5))))
+    if(off(k) < off(best))
       best = k;
   return best;
 }

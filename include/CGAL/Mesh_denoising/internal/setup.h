@@ -62,7 +62,7 @@ struct Settings
   bool interleave = false;
   bool repair_fold_overs = default_repair_fold_overs;
   // what the caller left to the defaults that depend on the mesh (resolve_automatic)
-  bool sigma_s_given = false, iterations_given = false, lambda_given = false;
+  bool iterations_given = false, lambda_given = false;
   double strength = 1; // scales the automatic amount of smoothing
 
   Vertex_update vertex_update() const
@@ -129,7 +129,6 @@ Settings read_settings(const NamedParameters& np)
                                   guided && s.scheme == Scheme::local);
 
   const bool sigma_s_given = !is_default_parameter<NamedParameters, internal_np::sigma_s_t>::value;
-  s.sigma_s_given = sigma_s_given;
   s.iterations_given =
     !is_default_parameter<NamedParameters, CGAL::internal_np::number_of_iterations_t>::value;
   s.lambda_given = !is_default_parameter<NamedParameters, internal_np::lambda_t>::value;
@@ -248,14 +247,14 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   Edge_sums sums;
   if(!radius)
     f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
-                                 need_sums ? &sums : nullptr, &f.centroids, &f.normals);
+                                 need_sums ? &sums : nullptr, &f.centroids);
   // N_II: the patches of the patch guidance, and where the radius search starts
   Csr vertex_nb;
   if(patch || radius)
     vertex_nb = s.neighborhood == Face_neighborhood::vertex
                   ? f.neighbors
                   : face_neighbors(p.mesh, true, exec, radius && need_sums ? &sums : nullptr,
-                                   &f.centroids, &f.normals);
+                                   &f.centroids);
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
   if(!(s.sigma_s > 0)) // the plain filter's automatic width, from the noise level
     p.noise_level = estimate_noise_level(p.mesh, exec);
