@@ -200,16 +200,29 @@ Method scheme_two(bool quick)
   return m;
 }
 
-// The guided method (Zhang et al. 2015): guidance(Guidance::patch) alone, and a grid around its
-// defaults (local scheme, interleaved, radius neighbourhood).
-Method guided(bool quick)
+// The guided method (Zhang et al. 2015): guidance(Guidance::patch) alone, whose number of rounds
+// the noise level of `noisy` chooses (named with the level in the defaults' parameters); a grid
+// around its defaults (local scheme, interleaved, radius neighbourhood); and, in the full grid,
+// the rounds alone at the defaults' sigma_s and T ("rounds" points, guided_rounds.md).
+Method guided(bool quick, const Mesh& noisy)
 {
   Method m;
+  const auto patch = MD::parameters::guidance(MD::Guidance::patch);
+  const MD::Automatic_parameters a = MD::automatic_parameters(noisy, patch);
   m.defaults = {"Guided", "defaults: guidance=patch sigma_s=" + fmt(MDI::guided_sigma_s) +
-                            " K=" + fmt(MDI::guided_normal_iterations) + " T=" +
-                            fmt(MDI::guided_vertex_iterations) + " nb=radius r=" +
+                            " K=" + fmt(a.number_of_iterations) + "(nu=" + fmt(a.noise_level) +
+                            ") T=" + fmt(MDI::guided_vertex_iterations) + " nb=radius r=" +
                             fmt(MDI::guided_radius_factor) + "*sigma interleave=yes",
                 [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::guidance(MD::Guidance::patch)); }};
+  if(!quick)
+    for(int K : {3, 5, 7, 10, 14, 20, 30, 40})
+    {
+      const auto np = patch.number_of_iterations(K);
+      m.grid.push_back({"Guided", "rounds: guidance=patch sigma_s=" + fmt(MDI::guided_sigma_s) +
+                                    " K=" + fmt(K) + " T=" + fmt(MDI::guided_vertex_iterations) +
+                                    " nb=radius interleave=yes",
+                        [np](Mesh& x) { MD::denoise_mesh(x, np); }});
+    }
   for(double ss : pick(quick, {0.3, 0.5}, {0.25, 0.3, 0.35, 0.45, 0.6}))
     for(int K : pick(quick, {20}, {10, 20, 30}))
       for(int T : pick(quick, {5}, {3, 5, 10}))
@@ -373,7 +386,7 @@ int main(int argc, char** argv)
     write_table_row(out, c, Config{"(noisy input)", "", {}}, "input", input);
 
     const auto t_all = Clock::now();
-    for(const Method& m : {scheme_one(quick), scheme_two(quick), guided(quick), unf(quick),
+    for(const Method& m : {scheme_one(quick), scheme_two(quick), guided(quick, c.noisy), unf(quick),
                            bmf(quick, c.mel), pmc(quick, c.mel)})
     {
       const auto t_method = Clock::now();

@@ -81,7 +81,7 @@ if(TARGET bilateral_denoise)
                --normal-iterations 8 --vertex-iterations 5 --sigma-c 0.02
                OUTPUT ${cli_dir}/edge.ply EXPECT_OUTPUT ON STDOUT "sigma_c=0.02 .*neighborhood=edge.*recompute_weights=yes")
   add_cli_test(guided 0 ARGS ${noisy} ${cli_dir}/guided.off --guidance patch OUTPUT ${cli_dir}/guided.off EXPECT_OUTPUT ON
-               STDOUT "guided by patches.*guidance=patch sigma_s=0.28 \\(guided default\\).*neighborhood=radius radius=[0-9.e-]+ \\(automatic\\) normal_iterations=30 .*interleave=yes vertex_iterations=5")
+               STDOUT "guided by patches.*guidance=patch sigma_s=0.28 \\(guided default\\).*neighborhood=radius radius=[0-9.e-]+ \\(automatic\\) normal_iterations=[0-9]+ \\(automatic\\) .*interleave=yes vertex_iterations=5")
   add_cli_test(guided_global 0 ARGS ${noisy} ${cli_dir}/guided_global.off --guidance patch --scheme global --radius 0.01
                OUTPUT ${cli_dir}/guided_global.off EXPECT_OUTPUT ON STDOUT "neighborhood=radius radius=0.01 lambda=0.01 .automatic. interleave=no vertex_iterations=10")
   add_cli_test(interleaved_plain 0 ARGS ${noisy} ${cli_dir}/interleaved.off --interleave --neighborhood edge --normal-iterations 3

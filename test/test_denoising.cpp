@@ -1218,6 +1218,11 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
   MD::add_noise(noisier, MD::Noise::gaussian, 0.8, 7);
   CHECK(MD::automatic_parameters(noisier).number_of_iterations >
         MD::automatic_parameters(noisy).number_of_iterations);
+  // and the guided rounds: more on more noise, at least 3 on a clean mesh
+  const auto patch = params::guidance(MD::Guidance::patch);
+  CHECK(MD::automatic_parameters(noisier, patch).number_of_iterations >
+        MD::automatic_parameters(noisy, patch).number_of_iterations);
+  CHECK(MD::automatic_parameters(truth, patch).number_of_iterations == 3);
   for(double bad : {0.0, -1.0, 1000.0, std::numeric_limits<double>::quiet_NaN()})
   {
     Mesh m = noisy;

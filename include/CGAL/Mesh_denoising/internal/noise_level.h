@@ -160,15 +160,32 @@ constexpr unsigned iteration_ladder[] = {1, 2, 3, 5, 7, 10, 14, 20, 30, 40};
 inline double automatic_sigma_s(double nu) { return nu < 0.5 ? 0.4 : 0.6; }
 
 // Scheme I, plain filter: the value of the ladder nearest (in ratio) to strength * 19 nu^0.8.
+// The value of the ladder nearest (in ratio) to `k`.
+inline unsigned nearest_on_ladder(double k)
+{
+  const double want = std::log(std::max(k, 0.5));
+  const auto off = [want](unsigned l) { return std::abs(std::log(double(l)) - want); };
+  unsigned best = iteration_ladder[0];
+  for(unsigned l : iteration_ladder)
+    if(off(l) < off(best))
+      best = l;
+  return best;
+}
+
 inline unsigned automatic_normal_iterations(double nu, double strength)
 {
-  const double want = std::log(std::max(strength * 19.0 * std::pow(std::max(nu, 0.0), 0.8), 0.5));
-  const auto off = [want](unsigned k) { return std::abs(std::log(double(k)) - want); };
-  unsigned best = iteration_ladder[0];
-  for(unsigned k : iteration_ladder)
-    if(off(k) < off(best))
-      best = k;
-  return best;
+  return nearest_on_ladder(strength * 19.0 * std::pow(std::max(nu, 0.0), 0.8));
+}
+
+// The guided method (patch guidance), Scheme I: the value of the ladder nearest (in ratio) to
+// strength * max(3, 30 (nu / 0.28)^2) rounds. Piecewise flat models want many rounds at any noise
+// level and organic ones few at low noise; nu = 0.28 is where the sharp public pairs need the 30
+// rounds of the fixed default, and organic models at nu < 0.2 lose 20-150% with 30 rounds
+// (doc/results.md, "Guided rounds").
+inline unsigned automatic_guided_rounds(double nu, double strength)
+{
+  const double r = std::max(nu, 0.0) / 0.28;
+  return nearest_on_ladder(strength * std::max(3.0, 30.0 * r * r));
 }
 
 // Scheme II: lambda = 0.0003 / (strength nu^2), within [0.0003, 0.1] (the smaller lambda, the

@@ -74,10 +74,12 @@ struct Progress
 {
   const std::function<bool(double)>* callback = nullptr;
   double offset = 0, scale = 1;
+  double end = -1; // if set, what a fraction of 1 reports, exactly (offset + scale may round)
 
   bool operator()(double fraction) const
   {
-    return callback == nullptr || !(*callback) || (*callback)(offset + scale * fraction);
+    const double at = fraction >= 1.0 && end >= 0 ? end : offset + scale * fraction;
+    return callback == nullptr || !(*callback) || (*callback)(at);
   }
 };
 

@@ -75,8 +75,11 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
     }
     else
       filter_normals_global(field, p.sigma_s, p.sigma_c, s.lambda, guide, solver, normals, exec);
+    // the last round ends where the caller's share ends, exactly
+    const double end = r + 1 < rounds ? -1.0
+                       : (progress.end >= 0 ? progress.end : progress.offset + progress.scale);
     const Progress vertex_progress{progress.callback, start + round_share * normal_share,
-                                   round_share * (1.0 - normal_share)};
+                                   round_share * (1.0 - normal_share), end};
     if(!update_vertices(p.mesh, normals, s.vertex_update(), x, vertex_progress, exec, &origin))
       return false;
   }

@@ -39,8 +39,9 @@ constexpr bool default_repair_fold_overs = true;
 constexpr unsigned max_iterations = 100000;
 // The guided method's own defaults (Zhang et al. 2015), measured with the benchmark suite on the
 // public pairs (doc/results.md): a radius neighbourhood of 2 sigma-bar, sigma_s 0.28 on the
-// guidance, and, in the local scheme, 30 rounds of one normal iteration and 5 vertex iterations
-// (the reference code's 0.35, 20 and 10 smooth organic models more).
+// guidance, and, in the local scheme, rounds of one normal iteration and 5 vertex iterations
+// (the reference code's 0.35, 20 and 10 smooth organic models more). The number of rounds is
+// chosen from the noise level (resolve_automatic): guided_normal_iterations at nu = 0.28.
 constexpr double guided_sigma_s = 0.28;
 constexpr unsigned guided_normal_iterations = 30;
 constexpr unsigned guided_vertex_iterations = 5;
@@ -280,13 +281,17 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
 // chosen sigma_s already):
 // - plain filter, Scheme I: K = the ladder value nearest to s * 19 nu^0.8;
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
-// - guided: K = 30 s rounds (at least 1), or lambda = 0.01 / s.
+// - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2);
+// - a guidance field given by the caller: K = 30 s rounds (at least 1);
+// - guided, Scheme II: lambda = 0.01 / s.
 // Fitted with the benchmark suite (doc/results.md, "Automatic parameters").
 inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
 {
   const bool local = s.scheme == Scheme::local;
   const bool plain = s.guide == Guide_kind::normals;
-  const bool need_nu = plain && (local ? !s.iterations_given : !s.lambda_given);
+  const bool patch = s.guide == Guide_kind::patch;
+  const bool need_nu = (plain && (local ? !s.iterations_given : !s.lambda_given)) ||
+                       (patch && local && !s.iterations_given);
   if(need_nu && p.noise_level < 0)
     p.noise_level = estimate_noise_level(p.mesh, exec);
   if(plain && local)
@@ -302,7 +307,9 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
   else if(local)
   {
     if(!s.iterations_given)
-      s.normal_iterations = std::max(1u, unsigned(std::lround(guided_normal_iterations * s.strength)));
+      s.normal_iterations =
+        patch ? automatic_guided_rounds(p.noise_level, s.strength)
+              : std::max(1u, unsigned(std::lround(guided_normal_iterations * s.strength)));
   }
   else if(!s.lambda_given)
     s.lambda = std::min(1.0, default_lambda / s.strength);
