@@ -246,7 +246,7 @@ void on_flat(Mesh& x, bool vertex_neighborhood, F f)
   MDI::Problem p = MDI::read_problem(x, s, MD::parameters::default_values(), true);
   std::vector<MDI::Vec3> pts = p.mesh.points;
   f(p, pts);
-  MDI::write_points(x, pts, MD::parameters::default_values());
+  MDI::write_points(x, p.mesh, pts, MD::parameters::default_values());
 }
 
 Method unf(bool quick)

@@ -155,10 +155,13 @@ int main(int argc, char** argv)
     std::vector<MDI::Vec3> x;
     if(guided)
     {
-      // the interleaved rounds: filter (with the patch guidance) and vertex update together
+      // the number of rounds from the noise level, then the interleaved rounds: filter (with the
+      // patch guidance) and vertex update together; the stage is named with the rounds chosen
       auto solver = MDI::choose_solver(guided_np);
-      stage("guided rounds", [&] {
-        MDI::denoise(p, s, solver, x, normals, MDI::Progress{}, exec);
+      MDI::Settings automatic = s;
+      stage("noise level", [&] { MDI::resolve_automatic(p, automatic, exec); });
+      stage("guided rounds (K=" + std::to_string(automatic.normal_iterations) + ")", [&] {
+        MDI::denoise(p, automatic, solver, x, normals, MDI::Progress{}, exec);
       });
     }
     else if(scheme == "local")
@@ -193,7 +196,7 @@ int main(int argc, char** argv)
         MDI::update_vertices(p.mesh, normals, s.vertex_update(), x, MDI::Progress{}, exec);
       });
     }
-    stage("write back", [&] { MDI::write_points(m, x, np); });
+    stage("write back", [&] { MDI::write_points(m, p.mesh, x, np); });
   }
   std::vector<double> call;
   for(int r = 0; r < repeat; ++r)

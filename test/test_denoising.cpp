@@ -818,11 +818,11 @@ TEST_CASE(patch_guidance_separates_a_fold)
     const Point c = CGAL::centroid(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
     const double d = c.x() - crease;
     const Vector own = d < 0 ? left : right, other = d < 0 ? right : left;
-    const MD::internal::Vec3& gf = g[get(fim, f)];
+    const MD::internal::Vec3& gf = g[p.mesh.face(get(fim, f))];
     if(std::abs(d) > 2.5 * mel)
     {
       worst_away = std::max(worst_away, angle(gf, own));
-      worst_noisy = std::max(worst_noisy, angle(p.field.normals[get(fim, f)], own));
+      worst_noisy = std::max(worst_noisy, angle(p.field.normals[p.mesh.face(get(fim, f))], own));
     }
     else if(std::abs(d) > 0.5 * mel)
     {

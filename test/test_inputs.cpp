@@ -407,11 +407,14 @@ TEST_CASE(holes_components_seams_and_pinched_vertices)
     MD::denoise_mesh(c, np);
     MD::denoise_mesh(h, np);
     CHECK(all_finite(w));
-    // the copy and the holed base move as they do alone; the global solve stops at a residual
-    // relative to the whole system, so it agrees to the solver's tolerance only, and the fold-over
-    // repair's free directions (a high power of the normals' frame) enlarge that difference:
-    // measured 3.8e-6 of the extent without the repair, 2.6e-5 with it
-    const double tolerance = scheme == MD::Scheme::local ? 1e-12 : 1e-4;
+    // the copy and the holed base move as they do alone, up to rounding: the flat arrays are in
+    // a spatial order (Flat_mesh), which is not the same within a component when the others are
+    // there, so sums run in another order, and the range weights amplify the difference over the
+    // iterations: measured 2.3e-9 and 8.9e-9 of the extent (copy, holed base). The global solve
+    // stops at a residual relative to the whole system, so it agrees to the solver's tolerance
+    // only, and the fold-over repair's free directions (a high power of the normals' frame)
+    // enlarge that difference: measured 3.8e-6 of the extent without the repair, 2.6e-5 with it
+    const double tolerance = scheme == MD::Scheme::local ? 1e-7 : 1e-4;
     double copy_diff = 0, holed_diff = 0, border_move = 0, small_move = 0;
     const std::size_t holed_n = holed.points.size(), base_n = base.points.size();
     for(std::size_t i = 0; i < holed_n; ++i)

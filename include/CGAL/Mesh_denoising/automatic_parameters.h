@@ -44,7 +44,8 @@ struct Automatic_parameters
   vertex normal, and the level is the median distance of the vertices from their fitted
   quadrics, divided by 0.6745 (the standard deviation, for Gaussian residuals). A quadric
   follows curvature, which a plane would count as noise; the median ignores the few vertices on
-  sharp edges and corners. At most 20000 vertices are measured, evenly spaced in index order.
+  sharp edges and corners. At most 20000 vertices are measured, evenly spaced along a Morton
+  curve through the mesh (the order the package works in).
   On the benchmark's clean models it reads under 0.03; with Gaussian noise of level k in random
   directions (`add_noise()`), 0.5 k to 1.0 k, depending on the model (doc/results.md).
 

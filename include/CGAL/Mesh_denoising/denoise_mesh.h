@@ -80,9 +80,9 @@ bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::defa
   std::vector<internal::Vec3> x, normals;
   if(!internal::denoise(p, s, solver, x, normals, internal::Progress{&p.callback}, exec))
     return false;
-  internal::write_points(tm, x, np);
+  internal::write_points(tm, p.mesh, x, np);
   if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::face_normal_t>::value)
-    internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
+    internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), p.mesh, normals,
                                  get_parameter(np, CGAL::internal_np::face_normal));
   return true;
 }

@@ -237,7 +237,7 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
   if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
                                      s.recompute_weights, p.guide(), normals, progress, exec))
     return false;
-  internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
+  internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), p.mesh, normals,
                                face_normals);
   return true;
 }
@@ -305,7 +305,7 @@ bool filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_norma
                                   normals, exec);
   if(!internal::Progress{&p.callback}(1.0))
     return false;
-  internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), normals,
+  internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), p.mesh, normals,
                                face_normals);
   return true;
 }

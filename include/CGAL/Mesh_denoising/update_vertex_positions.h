@@ -94,12 +94,12 @@ bool update_vertex_positions(TriangleMesh& tm, FaceNormalMap face_normals,
   const internal::Settings s = internal::read_settings(np);
   internal::Problem p = internal::read_problem(tm, s, np, false, exec);
   std::vector<internal::Vec3> normals;
-  internal::read_face_normals(tm, face_normals, np, normals);
+  internal::read_face_normals(tm, face_normals, np, p.mesh, normals);
   std::vector<internal::Vec3> x = p.mesh.points;
   if(!internal::update_vertices(p.mesh, normals, s.vertex_update(), x,
                                 internal::Progress{&p.callback}, exec))
     return false;
-  internal::write_points(tm, x, np);
+  internal::write_points(tm, p.mesh, x, np);
   return true;
 }
 

@@ -16,26 +16,118 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Mesh_denoising {
 namespace internal {
 
-// A triangle mesh as flat arrays, indexed like the source mesh's vertex and face index maps.
+// A triangle mesh as flat arrays, in a spatial order: the faces sorted along a Morton curve
+// through their centroids, the vertices in the order the sorted faces first use them (a vertex
+// of no face after them, in index order). Neighbours then lie near each other in memory, whatever
+// order the source mesh has (one made by subdivision or remeshing has a poor one); every
+// neighbourhood kernel gathers less from far away. `vertex(i)` and `face(i)` give the flat index
+// of the source's vertex or face of index i (its vertex or face index map).
 struct Flat_mesh
 {
   std::vector<Vec3> points;
   std::vector<std::array<Index, 3>> faces;
   std::vector<char> is_fixed;   // per vertex: on an open boundary, or constrained by the caller
   Csr vertex_faces;             // vertex -> incident faces, in increasing face index
+  std::vector<Index> vertex_at; // source vertex index -> flat index
+  std::vector<Index> face_at;   // source face index -> flat index
 
   std::size_t number_of_vertices() const { return points.size(); }
   std::size_t number_of_faces() const { return faces.size(); }
+  Index vertex(std::size_t source) const { return vertex_at[source]; }
+  Index face(std::size_t source) const { return face_at[source]; }
 };
 
-// Reads `tm` once. Throws std::invalid_argument if a face is not a triangle. With a parallel
+// 21 bits of x spread to every third bit of the result.
+inline std::uint64_t spread_bits(std::uint64_t x)
+{
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+// Puts `m`, read in the source's order (with `border`, per face, alongside), in the spatial order
+// of Flat_mesh, and records where each source vertex and face went. The order depends on the
+// positions and the source order only (ties go to the lower source index).
+inline void sort_spatially(Flat_mesh& m, std::vector<unsigned char>& border, const Execution& exec)
+{
+  const std::size_t nv = m.points.size(), nf = m.faces.size();
+  Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for(const Vec3& p : m.points)
+  {
+    lo = Vec3{std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = Vec3{std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  const double to_grid = extent > 0 ? 2097151.0 / extent : 0.0;
+  auto cell = [&](double v, double l) {
+    return std::uint64_t(std::min(2097151.0, std::max(0.0, (v - l) * to_grid)));
+  };
+  std::vector<std::pair<std::uint64_t, Index>> key;
+  resize_large(key, nf);
+  for_blocks(exec, nf, [&](std::size_t b, std::size_t e) {
+    for(std::size_t f = b; f < e; ++f)
+    {
+      const std::array<Index, 3>& t = m.faces[f];
+      const Vec3 c = one_third * (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]);
+      key[f] = {spread_bits(cell(c.x, lo.x)) | spread_bits(cell(c.y, lo.y)) << 1 |
+                  spread_bits(cell(c.z, lo.z)) << 2,
+                Index(f)};
+    }
+  });
+  std::sort(key.begin(), key.end());
+  constexpr Index unset = ~Index(0);
+  m.vertex_at.assign(nv, unset);
+  resize_large(m.face_at, nf);
+  Index next = 0;
+  for(std::size_t k = 0; k < nf; ++k)
+  {
+    const Index f = key[k].second;
+    m.face_at[f] = Index(k);
+    for(Index v : m.faces[f])
+      if(m.vertex_at[v] == unset)
+        m.vertex_at[v] = next++;
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+    if(m.vertex_at[v] == unset)
+      m.vertex_at[v] = next++;
+  std::vector<Vec3> points;
+  std::vector<char> fixed(nv);
+  resize_large(points, nv);
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    points[m.vertex_at[v]] = m.points[v];
+    fixed[m.vertex_at[v]] = m.is_fixed[v];
+  }
+  std::vector<std::array<Index, 3>> faces;
+  std::vector<unsigned char> bits(nf);
+  resize_large(faces, nf);
+  for(std::size_t k = 0; k < nf; ++k)
+  {
+    const Index f = key[k].second;
+    for(int c = 0; c < 3; ++c)
+      faces[k][c] = m.vertex_at[m.faces[f][c]];
+    bits[k] = border[f];
+  }
+  m.points.swap(points);
+  m.is_fixed.swap(fixed);
+  m.faces.swap(faces);
+  border.swap(bits);
+}
+
+// Reads `tm` once, in the spatial order (sort_spatially). Throws std::invalid_argument if a face is not a triangle. With a parallel
 // `exec`, the descriptors are first listed in arrays (a FaceListGraph's ranges need not be
 // random access) and the maps are read from several threads.
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap,
@@ -107,6 +199,7 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
   }
   if(not_triangle)
     throw std::invalid_argument("Mesh_denoising: the mesh has a face that is not a triangle");
+  sort_spatially(m, border, exec);
 
   // vertex -> faces, by counting sort so that each row is ordered by face index: the faces cut
   // into one run per thread, each counted and then placed behind the runs before it (the rows

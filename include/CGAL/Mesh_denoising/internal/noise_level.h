@@ -69,8 +69,8 @@ inline bool solve_spd6(std::array<double, 36>& A, std::array<double, 6>& b)
 // of |f| over the vertices, divided by 0.6745 (for Gaussian residuals, the standard deviation).
 // A quadric follows curvature, which a plane would count as noise; the median ignores the few
 // vertices at sharp edges and corners, where no quadric fits. At most `samples` vertices are
-// measured, evenly spaced in index order. The same for any number of threads, and invariant to
-// scale. 0 if no vertex can be measured.
+// measured, evenly spaced in the order of `m` (spatial: Flat_mesh). The same for any number of
+// threads, and invariant to scale. 0 if no vertex can be measured.
 inline double estimate_noise_level(const Flat_mesh& m, const Execution& exec = {},
                                    std::size_t samples = 20000)
 {

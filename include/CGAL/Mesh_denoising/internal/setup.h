@@ -218,7 +218,7 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
       const double a = CGAL::to_double(get(fam, fd));
       if(!(a >= 0) || !std::isfinite(a))
         bad_parameter("face_area_map", "must give finite, non-negative areas", a);
-      f.areas[get(fim, fd)] = a;
+      f.areas[p.mesh.face(get(fim, fd))] = a;
     }
   }
   p.given_areas =
@@ -237,7 +237,7 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
         throw std::invalid_argument("Mesh_denoising: guidance_normal_map gives a NaN or infinite vector");
       if(!normalize(v))
         throw std::invalid_argument("Mesh_denoising: guidance_normal_map gives a zero vector");
-      p.guidance_field[get(fim, fd)] = v;
+      p.guidance_field[p.mesh.face(get(fim, fd))] = v;
     }
   }
   // The automatic widths and the default radius come from the edge neighbours, found in the same
@@ -315,20 +315,22 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
     s.lambda = std::min(1.0, default_lambda / s.strength);
 }
 
+// The bridge back: `normals`, `x` are in the order of `m`, the source's maps in its own.
 template <typename TriangleMesh, typename FaceIndexMap, typename FaceNormalMap>
-void write_face_normals(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Vec3>& normals,
-                        FaceNormalMap face_normals)
+void write_face_normals(const TriangleMesh& tm, FaceIndexMap fim, const Flat_mesh& m,
+                        const std::vector<Vec3>& normals, FaceNormalMap face_normals)
 {
   using Vector = typename boost::property_traits<FaceNormalMap>::value_type;
   for(auto f : faces(tm))
   {
-    const Vec3& n = normals[get(fim, f)];
+    const Vec3& n = normals[m.face(get(fim, f))];
     put(face_normals, f, Vector(n.x, n.y, n.z));
   }
 }
 
 template <typename TriangleMesh, typename NamedParameters>
-void write_points(TriangleMesh& tm, const std::vector<Vec3>& x, const NamedParameters& np)
+void write_points(TriangleMesh& tm, const Flat_mesh& m, const std::vector<Vec3>& x,
+                  const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -338,14 +340,14 @@ void write_points(TriangleMesh& tm, const std::vector<Vec3>& x, const NamedParam
   using Point = typename boost::property_traits<std::remove_const_t<decltype(vpm)>>::value_type;
   for(auto v : vertices(tm))
   {
-    const Vec3& p = x[get(vim, v)];
+    const Vec3& p = x[m.vertex(get(vim, v))];
     put(vpm, v, Point(p.x, p.y, p.z));
   }
 }
 
 template <typename TriangleMesh, typename FaceNormalMap, typename NamedParameters>
 void read_face_normals(const TriangleMesh& tm, FaceNormalMap face_normals,
-                       const NamedParameters& np, std::vector<Vec3>& normals)
+                       const NamedParameters& np, const Flat_mesh& m, std::vector<Vec3>& normals)
 {
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   normals.resize(num_faces(tm));
@@ -355,7 +357,7 @@ void read_face_normals(const TriangleMesh& tm, FaceNormalMap face_normals,
     Vec3 v{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
     if(!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
       throw std::invalid_argument("Mesh_denoising: a face normal is NaN or infinite");
-    normals[get(fim, f)] = v;
+    normals[m.face(get(fim, f))] = v;
   }
 }
 
