@@ -19,6 +19,7 @@
 #include <CGAL/Mesh_denoising/metrics.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -129,6 +130,9 @@ struct Method
 {
   Config defaults;
   std::vector<Config> grid;
+  // whether the defaults compete with the grid for "tuned"; not where they may run another
+  // method than the grid's (Scheme I's defaults choose the guidance)
+  bool defaults_compete = true;
 };
 
 template <typename T>
@@ -139,13 +143,18 @@ std::vector<T> pick(bool quick, std::initializer_list<T> q, std::initializer_lis
 
 const char* name(MD::Face_neighborhood n) { return n == MD::Face_neighborhood::vertex ? "vertex" : "edge"; }
 
-Method scheme_one(bool quick)
+// Scheme I: its defaults (which choose the guidance from the noise level of `noisy`: named in
+// their parameters), and the plain filter's grid.
+Method scheme_one(bool quick, const Mesh& noisy)
 {
   Method m;
+  const bool guided = MD::automatic_parameters(noisy).guidance == MD::Guidance::patch;
   m.defaults = {"Scheme I", "defaults: sigma_s=automatic K=automatic T=" +
                               fmt(MDI::default_vertex_iterations) + " nb=" + name(MDI::default_neighborhood) +
-                              " recompute=" + (MDI::default_recompute_weights ? "yes" : "no"),
+                              " recompute=" + (MDI::default_recompute_weights ? "yes" : "no") +
+                              (guided ? " -> guided (noise level >= 0.28)" : ""),
                 [](Mesh& x) { MD::denoise_mesh(x); }};
+  m.defaults_compete = !guided;
   for(auto nb : quick ? std::vector<MD::Face_neighborhood>{MD::Face_neighborhood::vertex}
                       : std::vector<MD::Face_neighborhood>{MD::Face_neighborhood::vertex, MD::Face_neighborhood::edge})
     for(double ss : pick(quick, {0.3, 0.5}, {0.2, 0.3, 0.4, 0.5, 0.6, 1.0}))
@@ -156,7 +165,7 @@ Method scheme_one(bool quick)
             // the grid's extension (sigma_s 1.0, K 1 and 2) with recomputed weights only
             if((ss > 0.6 || K < 3) && !rec)
               continue;
-            const auto np = MD::parameters::sigma_s(ss).number_of_iterations(K).recompute_weights(rec)
+            const auto np = MD::parameters::guidance(MD::Guidance::none).sigma_s(ss).number_of_iterations(K).recompute_weights(rec)
                               .face_neighborhood(nb).number_of_vertex_iterations(T);
             m.grid.push_back({"Scheme I",
                               "sigma_s=" + fmt(ss) + " K=" + fmt(K) + " T=" + fmt(T) + " nb=" + name(nb) +
@@ -386,14 +395,15 @@ int main(int argc, char** argv)
     write_table_row(out, c, Config{"(noisy input)", "", {}}, "input", input);
 
     const auto t_all = Clock::now();
-    for(const Method& m : {scheme_one(quick), scheme_two(quick), guided(quick, c.noisy), unf(quick),
+    for(const Method& m : {scheme_one(quick, c.noisy), scheme_two(quick), guided(quick, c.noisy), unf(quick),
                            bmf(quick, c.mel), pmc(quick, c.mel)})
     {
       const auto t_method = Clock::now();
       const Scores d = run_config(c, m.defaults, true);
       write_table_row(out, c, m.defaults, "defaults", d);
-      // the defaults compete too, so that "tuned" is never worse than "defaults"
-      double best = d.ev;
+      // the defaults compete too (where they run the grid's method), so that "tuned" is never
+      // worse than "defaults"
+      double best = m.defaults_compete ? d.ev : HUGE_VAL;
       const Config* best_cfg = &m.defaults;
       for(const Config& cfg : m.grid)
       {

@@ -121,7 +121,7 @@ int main(int argc, char** argv)
   MD::add_noise(mesh, MD::Noise::gaussian, 0.2, 1);
   const double rss_loaded = resident_mb();
 
-  const auto np = MD::parameters::sigma_s(0.35)
+  const auto np = MD::parameters::guidance(MD::Guidance::none).sigma_s(0.35)
                     .number_of_iterations(20)
                     .lambda(0.01)
                     .face_neighborhood(MD::Face_neighborhood::vertex)

@@ -31,7 +31,8 @@ int main(int argc, char** argv)
   // what the defaults choose for this mesh, from its estimated noise level; a parameter given,
   // e.g. MD::parameters::number_of_iterations(10), or strength(2) for more smoothing, overrides
   const MD::Automatic_parameters a = MD::automatic_parameters(mesh);
-  std::cout << "noise level " << a.noise_level << " mean edge lengths: sigma_s " << a.sigma_s
+  std::cout << "noise level " << a.noise_level << " mean edge lengths: "
+            << (a.guidance == MD::Guidance::patch ? "guided" : "plain") << " filter, sigma_s " << a.sigma_s
             << ", " << a.number_of_iterations << " normal iterations, "
             << a.number_of_vertex_iterations << " vertex iterations\n";
   MD::denoise_mesh(mesh);

@@ -68,9 +68,9 @@ if(TARGET bilateral_denoise)
     add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   endfunction()
 
-  add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*automatic.*--guidance none.patch.*--lambda L.*automatic.*--strength S.*--radius R.*--interleave.*--fixed-weights.*--keep-fold-overs.*folded")
+  add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*automatic.*--guidance none.patch.automatic.*--lambda L.*automatic.*--strength S.*--radius R.*--interleave.*--fixed-weights.*--keep-fold-overs.*folded")
   add_cli_test(local 0 ARGS ${noisy} ${cli_dir}/local.off OUTPUT ${cli_dir}/local.off EXPECT_OUTPUT ON
-               STDOUT "12946 faces.*local \\(Scheme I\\).*sigma_s=[0-9.]+ \\(automatic\\) sigma_c=[0-9.e-]+ \\(automatic\\).*recompute_weights=yes.*interleave=no.*repair_fold_overs=yes.*folded +105 faces in the input, [0-9]+ in the output.*denoise [0-9.]+ s")
+               STDOUT "12946 faces.*local \\(Scheme I\\).*guidance=none \\(automatic\\) sigma_s=[0-9.]+ \\(automatic\\) sigma_c=[0-9.e-]+ \\(automatic\\).*recompute_weights=yes.*interleave=no.*repair_fold_overs=yes.*folded +105 faces in the input, [0-9]+ in the output.*denoise [0-9.]+ s")
   add_cli_test(keep_fold_overs 0 ARGS ${noisy} ${cli_dir}/kept.off --keep-fold-overs OUTPUT ${cli_dir}/kept.off
                EXPECT_OUTPUT ON STDOUT "repair_fold_overs=no.*folded +105 faces in the input")
   add_cli_test(fixed_weights 0 ARGS ${noisy} ${cli_dir}/fixed.off --fixed-weights --sigma-s 0.3
@@ -86,7 +86,7 @@ if(TARGET bilateral_denoise)
                OUTPUT ${cli_dir}/guided_global.off EXPECT_OUTPUT ON STDOUT "neighborhood=radius radius=0.01 lambda=0.01 .automatic. interleave=no vertex_iterations=10")
   add_cli_test(interleaved_plain 0 ARGS ${noisy} ${cli_dir}/interleaved.off --interleave --neighborhood edge --normal-iterations 3
                OUTPUT ${cli_dir}/interleaved.off EXPECT_OUTPUT ON STDOUT "guidance=none.*neighborhood=edge normal_iterations=3.*interleave=yes")
-  add_cli_test(bad_guidance 2 ARGS ${noisy} ${cli_dir}/x.off --guidance cad STDERR "--guidance expects none or patch")
+  add_cli_test(bad_guidance 2 ARGS ${noisy} ${cli_dir}/x.off --guidance cad STDERR "--guidance expects none, patch or automatic")
   add_cli_test(bad_radius 2 ARGS ${noisy} ${cli_dir}/x.off --neighborhood radius --radius -1 STDERR "--radius must be positive")
   add_cli_test(radius_without_radius_neighborhood 2 ARGS ${noisy} ${cli_dir}/x.off --radius 0.1
                STDERR "--radius needs --neighborhood radius")

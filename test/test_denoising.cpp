@@ -972,7 +972,7 @@ TEST_CASE(oracle_guidance)
       gt.push_back(CGAL::unit_normal(truth.point(source(h, truth)), truth.point(target(h, truth)),
                                      truth.point(target(next(h, truth), truth))));
     }
-    const auto same_settings = params::sigma_s(MD::internal::guided_sigma_s)
+    const auto same_settings = params::guidance(MD::Guidance::none).sigma_s(MD::internal::guided_sigma_s)
                                  .number_of_iterations(MD::internal::guided_normal_iterations)
                                  .face_neighborhood(MD::Face_neighborhood::radius)
                                  .number_of_vertex_iterations(MD::internal::guided_vertex_iterations)
@@ -1216,8 +1216,32 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
   // the plain Scheme I defaults: more iterations on more noise
   Mesh noisier = truth;
   MD::add_noise(noisier, MD::Noise::gaussian, 0.8, 7);
-  CHECK(MD::automatic_parameters(noisier).number_of_iterations >
-        MD::automatic_parameters(noisy).number_of_iterations);
+  const auto plain = params::guidance(MD::Guidance::none);
+  CHECK(MD::automatic_parameters(noisier, plain).number_of_iterations >
+        MD::automatic_parameters(noisy, plain).number_of_iterations);
+  // Guidance::automatic, the default: the plain filter below a noise level of 0.28, the guided
+  // method from it on (local scheme), with the bits of the method chosen given by hand; the
+  // global scheme stays plain
+  for(const Mesh* input : std::initializer_list<const Mesh*>{&noisy, &noisier})
+  {
+    const MD::Automatic_parameters a = MD::automatic_parameters(*input);
+    const bool high = a.noise_level >= 0.28;
+    std::cout << "  automatic guidance: noise level " << a.noise_level << ", "
+              << (a.guidance == MD::Guidance::patch ? "patch" : "none") << "\n";
+    CHECK(a.guidance == (high ? MD::Guidance::patch : MD::Guidance::none));
+    CHECK(MD::automatic_parameters(*input, params::scheme(MD::Scheme::global)).guidance ==
+          MD::Guidance::none);
+    Mesh automatic = *input, by_hand = *input;
+    CHECK(MD::denoise_mesh(automatic));
+    CHECK(MD::denoise_mesh(by_hand, params::guidance(a.guidance)));
+    bool same = true;
+    for(auto v : vertices(automatic))
+      same = same && automatic.point(v) == by_hand.point(v);
+    CHECK(same);
+    CHECK(errors(automatic, truth).ev < 0.6 * errors(*input, truth).ev);
+  }
+  CHECK(MD::automatic_parameters(noisy).noise_level < 0.28);
+  CHECK(MD::automatic_parameters(noisier).noise_level >= 0.28);
   // and the guided rounds: more on more noise, at least 3 on a clean mesh
   const auto patch = params::guidance(MD::Guidance::patch);
   CHECK(MD::automatic_parameters(noisier, patch).number_of_iterations >

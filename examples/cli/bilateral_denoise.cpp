@@ -42,7 +42,7 @@ struct Options
 {
   std::string input, output;
   MD::Scheme scheme = MD::Scheme::local;
-  MD::Guidance guidance = MD::Guidance::none;
+  MD::Guidance guidance = MD::Guidance::automatic;
   // unset: the default of the method (plain or guided), or automatic
   std::optional<double> sigma_s, sigma_c, radius;
   std::optional<long> normal_iterations;
@@ -74,15 +74,17 @@ void print_help(std::ostream& os)
      << MD::internal::guided_sigma_s << "]\n"
         "  --sigma-c C               spatial width, in mesh units, > 0\n"
         "                            [automatic: mean centroid distance of edge-adjacent faces]\n"
-        "  --guidance none|patch     range term on the normals (the bilateral filter of\n"
+        "  --guidance none|patch|automatic\n"
+        "                            range term on the normals (the bilateral filter of\n"
         "                            Zheng et al.) or on a patch guidance (guided filtering,\n"
         "                            Zhang et al. 2015; best on CAD models with strong noise).\n"
         "                            'patch' alone runs the guided method with its defaults,\n"
-        "                            given as 'guided' below [none]\n"
+        "                            given as 'guided' below; 'automatic': patch in the local\n"
+        "                            scheme from a noise level v of " << MD::internal::guided_from_noise_level << " on [automatic]\n"
         "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
         "                            [automatic: from the noise level v (printed), the value\n"
         "                            of 1 2 3 5 7 10 14 20 30 40 nearest to 19 x S x v^0.8;\n"
-        "                            guided " << MD::internal::guided_normal_iterations << " x S]\n"
+        "                            guided: nearest to S x max(3, 30 (v/0.28)^2)]\n"
         "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
         "                            [" << MD::internal::default_vertex_iterations << "; guided, local scheme "
      << MD::internal::guided_vertex_iterations << "]\n"
@@ -224,7 +226,7 @@ std::optional<Options> parse(int argc, char** argv)
                      {"radius", MD::Face_neighborhood::radius}});
     else if(a == "--guidance")
       o.guidance = parse_choice<MD::Guidance>(
-        a, value(), {{"none", MD::Guidance::none}, {"patch", MD::Guidance::patch}});
+        a, value(), {{"none", MD::Guidance::none}, {"patch", MD::Guidance::patch}, {"automatic", MD::Guidance::automatic}});
     else if(a == "--radius") o.radius = parse_double(a, value());
     else if(a == "--interleave") o.interleave = true;
     else if(a == "--no-interleave") o.interleave = false;
@@ -315,12 +317,14 @@ int run(Options o)
               << " triangles\n";
 
   t = Clock::now();
+  // what the library chooses for this mesh, the method first; each option given replaces its value
+  const bool guidance_automatic = o.guidance == MD::Guidance::automatic;
+  const MD::Automatic_parameters automatic = MD::automatic_parameters<Concurrency>(
+    mesh, MD::parameters::guidance(o.guidance).scheme(o.scheme).strength(o.strength));
+  o.guidance = automatic.guidance;
   Resolved r = resolve(o);
   const bool lambda_given = bool(o.lambda);
   const bool guided = o.guidance != MD::Guidance::none;
-  // what the library chooses for this mesh; each option given replaces its value
-  const MD::Automatic_parameters automatic = MD::automatic_parameters<Concurrency>(
-    mesh, MD::parameters::guidance(o.guidance).scheme(o.scheme).strength(o.strength));
   const double sigma_s = o.sigma_s ? *o.sigma_s : automatic.sigma_s;
   const double sigma_c = o.sigma_c ? *o.sigma_c : automatic.sigma_c;
   if(!o.normal_iterations)
@@ -337,6 +341,7 @@ int run(Options o)
             << (guided ? ", guided by patches" : "") << "\n"
             << "noise      level " << automatic.noise_level << " mean edge lengths (estimated)\n"
             << "parameters guidance=" << (guided ? "patch" : "none")
+            << (guidance_automatic ? " (automatic)" : "")
             << " sigma_s=" << sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))
             << " sigma_c=" << sigma_c << (o.sigma_c ? "" : " (automatic)")
             << " neighborhood=" << name_of(r.neighborhood);

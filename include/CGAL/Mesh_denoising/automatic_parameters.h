@@ -75,7 +75,11 @@ double estimate_noise_level(const TriangleMesh& tm,
   - plain filter, Scheme I: `number_of_iterations` is the value of the ladder 1, 2, 3, 5, 7,
     10, 14, 20, 30, 40 nearest in ratio to \f$ 19\, s\, \nu^{0.8} \f$;
   - plain filter, Scheme II: \f$ \lambda = 0.0003 / (s \nu^2) \f$, within [0.0003, 0.1];
-  - guided (`Guidance::patch`): \f$ 30 s \f$ rounds (at least 1), or \f$ \lambda = 0.01 / s \f$.
+  - guidance (`Guidance::automatic`, the default): `Guidance::patch` in the local scheme where
+    \f$ \nu \ge 0.28 \f$, `Guidance::none` otherwise;
+  - patch guidance, Scheme I: the value of the ladder nearest in ratio to
+    \f$ s \max(3, 30 (\nu / 0.28)^2) \f$ rounds; a guidance field: \f$ 30 s \f$ rounds;
+    guided Scheme II: \f$ \lambda = 0.01 / s \f$.
 
   The rule was fitted with the benchmark suite on 9 of its 13 clean models; doc/results.md
   ("Automatic parameters") gives its results against the best-tuned ones, the 4 held-out models
@@ -91,8 +95,11 @@ Automatic_parameters automatic_parameters(const TriangleMesh& tm,
                                           const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
-  internal::Settings s = internal::read_settings(np);
-  internal::Problem p = internal::read_problem(tm, s, np, true, exec);
+  double noise_level;
+  const Guidance guidance = internal::resolve_guidance(tm, np, exec, noise_level);
+  const auto resolved = internal::with_guidance(np, guidance);
+  internal::Settings s = internal::read_settings(resolved);
+  internal::Problem p = internal::read_problem(tm, s, resolved, true, exec, noise_level);
   internal::resolve_automatic(p, s, exec);
   Automatic_parameters a;
   a.noise_level = p.noise_level >= 0 ? p.noise_level : internal::estimate_noise_level(p.mesh, exec);

@@ -12,6 +12,31 @@
 namespace CGAL {
 namespace Mesh_denoising {
 
+namespace internal {
+
+// denoise_mesh with the guidance resolved; `noise_level` as for read_problem.
+template <typename TriangleMesh, typename NamedParameters>
+bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execution& exec,
+                       double noise_level)
+{
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  Settings s = read_settings(np);
+  Problem p = read_problem(tm, s, np, true, exec, noise_level);
+  resolve_automatic(p, s, exec);
+  auto solver = internal::choose_solver(np);
+  std::vector<internal::Vec3> x, normals;
+  if(!internal::denoise(p, s, solver, x, normals, internal::Progress{&p.callback}, exec))
+    return false;
+  internal::write_points(tm, p.mesh, x, np);
+  if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::face_normal_t>::value)
+    internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), p.mesh, normals,
+                                 get_parameter(np, CGAL::internal_np::face_normal));
+  return true;
+}
+
+} // namespace internal
+
 /*!
   \ingroup PkgMeshDenoisingRef
 
@@ -23,9 +48,12 @@ namespace Mesh_denoising {
 
   `denoise_mesh(tm, parameters::guidance(Guidance::patch))` alone runs guided mesh normal
   filtering (Zhang et al. 2015) with its own defaults, measured on the benchmark's public pairs:
-  30 rounds of one guided normal iteration and 5 vertex iterations, `sigma_s` 0.28, a radius
-  neighbourhood of twice the mean centroid distance. With `scheme(Scheme::global)` it is one
-  guided solve (`lambda` 0.01), then 10 vertex iterations.
+  rounds of one guided normal iteration and 5 vertex iterations, as many as the noise level
+  asks (`automatic_parameters()`), `sigma_s` 0.28, a radius neighbourhood of twice the mean
+  centroid distance. With `scheme(Scheme::global)` it is one guided solve (`lambda` 0.01), then
+  10 vertex iterations. By default (`Guidance::automatic`), the local scheme runs the guided
+  method on inputs whose noise level is at least 0.28 mean edge lengths, and the plain filter
+  on the others; `guidance(Guidance::none)` always runs the plain filter.
 
   \tparam ConcurrencyTag as for `filter_face_normals_local()`
   \tparam TriangleMesh a model of `FaceListGraph` whose vertex point map is writable
@@ -69,22 +97,10 @@ template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters>
 bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
-  using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
-
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
-  internal::Settings s = internal::read_settings(np);
-  internal::Problem p = internal::read_problem(tm, s, np, true, exec);
-  internal::resolve_automatic(p, s, exec);
-  auto solver = internal::choose_solver(np);
-  std::vector<internal::Vec3> x, normals;
-  if(!internal::denoise(p, s, solver, x, normals, internal::Progress{&p.callback}, exec))
-    return false;
-  internal::write_points(tm, p.mesh, x, np);
-  if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::face_normal_t>::value)
-    internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), p.mesh, normals,
-                                 get_parameter(np, CGAL::internal_np::face_normal));
-  return true;
+  double noise_level;
+  const Guidance guidance = internal::resolve_guidance(tm, np, exec, noise_level);
+  return internal::denoise_mesh_with(tm, internal::with_guidance(np, guidance), exec, noise_level);
 }
 
 } // namespace Mesh_denoising

@@ -129,7 +129,9 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
       \cgalParamDescription{number \f$ K \f$ of normal iterations}
       \cgalParamType{an integer from 0 to 100000}
       \cgalParamDefault{chosen from the noise level of the input, times `strength`
-                        (`automatic_parameters()`); with guidance, 30 (times `strength`)}
+                        (`automatic_parameters()`); with patch guidance, from 3 to 40, also
+                        chosen from the noise level; with a guidance field, 30 (times
+                        `strength`)}
     \cgalParamNEnd
     \cgalParamNBegin{face_neighborhood}
       \cgalParamDescription{the neighbourhood \f$ N(i) \f$: faces sharing an edge
@@ -156,10 +158,13 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
                             sides of sharp edges far better than noisy normals do: use it for CAD
                             models and strong noise. Given alone, it brings the guided method's
                             own defaults for the parameters not given: `sigma_s` 0.28, the
-                            radius neighbourhood, 30 iterations (local scheme), and in
-                            `denoise_mesh()` interleaved vertex updates, 5 per iteration.}
+                            radius neighbourhood, as many iterations as the noise level asks
+                            (local scheme), and in `denoise_mesh()` interleaved vertex updates,
+                            5 per iteration. `Guidance::automatic` lets `denoise_mesh()` choose
+                            (the patch guidance in the local scheme from a noise level of 0.28
+                            on); the filters alone take it as `Guidance::none`.}
       \cgalParamType{`CGAL::Mesh_denoising::Guidance`}
-      \cgalParamDefault{`Guidance::none`}
+      \cgalParamDefault{`Guidance::automatic`}
     \cgalParamNEnd
     \cgalParamNBegin{guidance_normal_map}
       \cgalParamDescription{a guidance field of the caller's (joint filtering): normals from a

@@ -26,9 +26,13 @@ enum class Face_neighborhood {
 /// A field given by the caller (`guidance_normal_map`) is a third choice.
 enum class Guidance {
   none, ///< \f$ g = n \f$: the bilateral filter of Zheng et al. (2011).
-  patch ///< the patch guidance of Zhang et al., "Guided Mesh Normal Filtering" (2015): each face
-        ///< takes the mean normal of the most consistent patch around it, measured again from the
-        ///< current normals at every iteration.
+  patch, ///< the patch guidance of Zhang et al., "Guided Mesh Normal Filtering" (2015): each face
+         ///< takes the mean normal of the most consistent patch around it, measured again from
+         ///< the current normals at every iteration.
+  automatic ///< the default: `patch` in the local scheme where the noise level of the input
+            ///< (`estimate_noise_level()`) is at least 0.28 mean edge lengths, `none` otherwise
+            ///< (and in the global scheme). `denoise_mesh()` and `automatic_parameters()`
+            ///< choose; the functions that only filter normals take it as `none`.
 };
 
 /// \ingroup PkgMeshDenoisingRef

@@ -46,6 +46,9 @@ constexpr double guided_sigma_s = 0.28;
 constexpr unsigned guided_normal_iterations = 30;
 constexpr unsigned guided_vertex_iterations = 5;
 constexpr double guided_radius_factor = 2.0; // the radius, in mean centroid distances
+// Guidance::automatic: the patch guidance from this noise level on (local scheme), fitted with
+// the benchmark suite (doc/results.md, "Plain or guided").
+constexpr double guided_from_noise_level = 0.28;
 
 struct Settings
 {
@@ -97,7 +100,9 @@ Settings read_settings(const NamedParameters& np)
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
   Settings s;
-  const Guidance guidance = choose_parameter(get_parameter(np, internal_np::guidance), Guidance::none);
+  // Guidance::automatic is resolved before (resolve_guidance); where it is not, it is none
+  const Guidance guidance =
+    choose_parameter(get_parameter(np, internal_np::guidance), Guidance::automatic);
   constexpr bool field_given = !is_default_parameter<NamedParameters, internal_np::guidance_normal_t>::value;
   if(field_given && guidance == Guidance::patch)
     throw std::invalid_argument("Mesh_denoising: guidance(Guidance::patch) and guidance_normal_map "
@@ -183,9 +188,10 @@ struct Problem
   Guide guide() const { return Guide{guide_kind, &guidance_field, &patches}; }
 };
 
+// `noise_level`, if not negative, is the input's, measured already.
 template <typename TriangleMesh, typename NamedParameters>
 Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParameters& np,
-                     bool need_field, const Execution& exec = {})
+                     bool need_field, const Execution& exec = {}, double noise_level = -1)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -201,6 +207,7 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   Problem p;
   p.callback = to_function(get_parameter(np, CGAL::internal_np::callback));
   p.mesh = make_flat_mesh(tm, vpm, vim, fim, vcm, exec);
+  p.noise_level = noise_level;
   for(const Vec3& x : p.mesh.points)
     if(!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
       throw std::invalid_argument("Mesh_denoising: a vertex has a NaN or infinite coordinate");
@@ -257,7 +264,7 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
                   : face_neighbors(p.mesh, true, exec, radius && need_sums ? &sums : nullptr,
                                    &f.centroids);
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
-  if(!(s.sigma_s > 0)) // the plain filter's automatic width, from the noise level
+  if(!(s.sigma_s > 0) && p.noise_level < 0) // the plain filter's automatic width, from it
     p.noise_level = estimate_noise_level(p.mesh, exec);
   p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(p.noise_level);
   p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
@@ -274,6 +281,39 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   if(patch)
     p.patches = make_patches(p.mesh, std::move(vertex_nb), exec);
   return p;
+}
+
+// `np` with guidance(g) added (which then wins over a guidance that `np` gives), whatever the
+// type of `np`: a chain begun with CGAL::parameters has no member guidance().
+template <typename NamedParameters>
+Named_parameters<Guidance, internal_np::guidance_t, NamedParameters>
+with_guidance(const NamedParameters& np, Guidance g)
+{
+  return Named_parameters<Guidance, internal_np::guidance_t, NamedParameters>(g, np);
+}
+
+// Guidance::automatic (the default) resolved for `tm`: in the local scheme, Guidance::patch if
+// the noise level of the input is at least guided_from_noise_level, else Guidance::none; the
+// global scheme, or a guidance_normal_map, gives Guidance::none (the field, if any, is read by
+// read_settings). Another value is returned as given. `noise_level` receives the level if it
+// was measured (else -1), for read_problem.
+template <typename TriangleMesh, typename NamedParameters>
+Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, const Execution& exec,
+                          double& noise_level)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  noise_level = -1;
+  const Guidance g = choose_parameter(get_parameter(np, internal_np::guidance), Guidance::automatic);
+  constexpr bool field_given = !is_default_parameter<NamedParameters, internal_np::guidance_normal_t>::value;
+  if(g != Guidance::automatic)
+    return g;
+  if(field_given || choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local) != Scheme::local)
+    return Guidance::none;
+  const Problem p = read_problem(tm, Settings(), np, false, exec);
+  noise_level = estimate_noise_level(p.mesh, exec);
+  return noise_level >= guided_from_noise_level ? Guidance::patch : Guidance::none;
 }
 
 // The amount of smoothing, where the caller did not give it, from the noise level nu of the
