@@ -99,14 +99,17 @@ void check_improves(const std::string& name, const Mesh& noisy, const Mesh& trut
   CHECK(after.angle < angle_factor * before.angle);
 }
 
-// At 0.3-0.4 mel of noise, both schemes must cut both errors below 40%, with the defaults and
-// with settings of the paper's range for this noise level.
+// At 0.3-0.4 mel of noise, both schemes must cut both errors below 40%, with the defaults (which
+// choose the guided method at this noise level, in the local scheme), with the plain filter's
+// defaults and with settings of the paper's range for this noise level.
 void check_noisy_pair(const std::string& name, const Mesh& noisy, const Mesh& truth)
 {
   check_improves(name + " defaults", noisy, truth, params::default_values(), MD::Scheme::local, 0.4, 0.4);
   check_improves(name + " defaults", noisy, truth, params::default_values(), MD::Scheme::global, 0.4, 0.4);
-  check_improves(name + " sigma_s=0.35 K=20 recomputed", noisy, truth,
-                 params::sigma_s(0.35).number_of_iterations(20).recompute_weights(true),
+  const auto plain = params::guidance(MD::Guidance::none);
+  check_improves(name + " plain defaults", noisy, truth, plain, MD::Scheme::local, 0.4, 0.4);
+  check_improves(name + " plain sigma_s=0.35 K=20 recomputed", noisy, truth,
+                 plain.sigma_s(0.35).number_of_iterations(20).recompute_weights(true),
                  MD::Scheme::local, 0.4, 0.4);
   check_improves(name + " sigma_s=0.35 lambda=0.001", noisy, truth,
                  params::sigma_s(0.35).lambda(0.001), MD::Scheme::global, 0.4, 0.4);
