@@ -95,11 +95,12 @@ Automatic_parameters automatic_parameters(const TriangleMesh& tm,
                                           const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
-  double noise_level;
-  const Guidance guidance = internal::resolve_guidance(tm, np, exec, noise_level);
+  std::optional<internal::Problem> read;
+  const Guidance guidance = internal::resolve_guidance(tm, np, exec, read);
   const auto resolved = internal::with_guidance(np, guidance);
   internal::Settings s = internal::read_settings(resolved);
-  internal::Problem p = internal::read_problem(tm, s, resolved, true, exec, noise_level);
+  internal::Problem p = read ? std::move(*read) : internal::read_mesh(tm, resolved, exec);
+  internal::read_field(tm, s, resolved, p, exec);
   internal::resolve_automatic(p, s, exec);
   Automatic_parameters a;
   a.noise_level = p.noise_level >= 0 ? p.noise_level : internal::estimate_noise_level(p.mesh, exec);

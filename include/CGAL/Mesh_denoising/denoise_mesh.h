@@ -14,15 +14,16 @@ namespace Mesh_denoising {
 
 namespace internal {
 
-// denoise_mesh with the guidance resolved; `noise_level` as for read_problem.
+// denoise_mesh with the guidance resolved; `read`, if set, is the mesh resolve_guidance read.
 template <typename TriangleMesh, typename NamedParameters>
 bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execution& exec,
-                       double noise_level)
+                       std::optional<Problem> read)
 {
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
   Settings s = read_settings(np);
-  Problem p = read_problem(tm, s, np, true, exec, noise_level);
+  Problem p = read ? std::move(*read) : read_mesh(tm, np, exec);
+  read_field(tm, s, np, p, exec);
   resolve_automatic(p, s, exec);
   auto solver = internal::choose_solver(np);
   std::vector<internal::Vec3> x, normals;
@@ -98,9 +99,10 @@ template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
 bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
-  double noise_level;
-  const Guidance guidance = internal::resolve_guidance(tm, np, exec, noise_level);
-  return internal::denoise_mesh_with(tm, internal::with_guidance(np, guidance), exec, noise_level);
+  std::optional<internal::Problem> read;
+  const Guidance guidance = internal::resolve_guidance(tm, np, exec, read);
+  return internal::denoise_mesh_with(tm, internal::with_guidance(np, guidance), exec,
+                                     std::move(read));
 }
 
 } // namespace Mesh_denoising

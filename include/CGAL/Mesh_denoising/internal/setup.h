@@ -18,6 +18,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -188,10 +189,9 @@ struct Problem
   Guide guide() const { return Guide{guide_kind, &guidance_field, &patches}; }
 };
 
-// `noise_level`, if not negative, is the input's, measured already.
+// The flat mesh of `tm` and the callback: the first half of read_problem.
 template <typename TriangleMesh, typename NamedParameters>
-Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParameters& np,
-                     bool need_field, const Execution& exec = {}, double noise_level = -1)
+Problem read_mesh(const TriangleMesh& tm, const NamedParameters& np, const Execution& exec = {})
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -207,13 +207,20 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   Problem p;
   p.callback = to_function(get_parameter(np, CGAL::internal_np::callback));
   p.mesh = make_flat_mesh(tm, vpm, vim, fim, vcm, exec);
-  p.noise_level = noise_level;
   for(const Vec3& x : p.mesh.points)
     if(!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
       throw std::invalid_argument("Mesh_denoising: a vertex has a NaN or infinite coordinate");
-  if(!need_field)
-    return p;
+  return p;
+}
 
+// The second half: the normal field of `p`'s mesh, its neighbourhoods and widths, as `s` and
+// `np` ask (the noise level is measured if sigma_s is automatic and `p` has none yet).
+template <typename TriangleMesh, typename NamedParameters>
+void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters& np, Problem& p,
+                const Execution& exec = {})
+{
+  using CGAL::parameters::get_parameter;
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   Normal_field& f = p.field;
   compute_face_normals_and_centroids(p.mesh, p.mesh.points, f.normals, f.centroids, &f.areas,
                                      exec);
@@ -280,6 +287,15 @@ Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParam
   }
   if(patch)
     p.patches = make_patches(p.mesh, std::move(vertex_nb), exec);
+}
+
+template <typename TriangleMesh, typename NamedParameters>
+Problem read_problem(const TriangleMesh& tm, const Settings& s, const NamedParameters& np,
+                     bool need_field, const Execution& exec = {})
+{
+  Problem p = read_mesh(tm, np, exec);
+  if(need_field)
+    read_field(tm, s, np, p, exec);
   return p;
 }
 
@@ -295,25 +311,24 @@ with_guidance(const NamedParameters& np, Guidance g)
 // Guidance::automatic (the default) resolved for `tm`: in the local scheme, Guidance::patch if
 // the noise level of the input is at least guided_from_noise_level, else Guidance::none; the
 // global scheme, or a guidance_normal_map, gives Guidance::none (the field, if any, is read by
-// read_settings). Another value is returned as given. `noise_level` receives the level if it
-// was measured (else -1), for read_problem.
+// read_settings). Another value is returned as given. Where the choice measured the noise
+// level, `read` receives the mesh it read, with the level, for read_field.
 template <typename TriangleMesh, typename NamedParameters>
 Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, const Execution& exec,
-                          double& noise_level)
+                          std::optional<Problem>& read)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
-  noise_level = -1;
   const Guidance g = choose_parameter(get_parameter(np, internal_np::guidance), Guidance::automatic);
   constexpr bool field_given = !is_default_parameter<NamedParameters, internal_np::guidance_normal_t>::value;
   if(g != Guidance::automatic)
     return g;
   if(field_given || choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local) != Scheme::local)
     return Guidance::none;
-  const Problem p = read_problem(tm, Settings(), np, false, exec);
-  noise_level = estimate_noise_level(p.mesh, exec);
-  return noise_level >= guided_from_noise_level ? Guidance::patch : Guidance::none;
+  read = read_mesh(tm, np, exec);
+  read->noise_level = estimate_noise_level(read->mesh, exec);
+  return read->noise_level >= guided_from_noise_level ? Guidance::patch : Guidance::none;
 }
 
 // The amount of smoothing, where the caller did not give it, from the noise level nu of the
