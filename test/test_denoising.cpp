@@ -1050,13 +1050,40 @@ TEST_CASE(fold_over_is_unfolded)
       const std::size_t a = MD::count_folded_faces(with), b = MD::count_folded_faces(without);
       std::cout << "  fandisk_noisy, guidance " << int(guidance) << ", scheme " << int(scheme)
                 << ": folded " << input << " -> " << a << " (" << b << " without the repair)" << std::endl;
-      // at most a fifth of the input's with guidance, a quarter without: measured 0 and 0
-      // guided, 23 and 22 plain (local, global), where the plain filter's automatic sigma_s of
-      // 0.4 keeps more of the noise's creases than the wider range it had before (18 and 15)
-      CHECK((guidance == MD::Guidance::patch ? 5 : 4) * a <= input);
+      // at most a fifth of the input's with guidance, a third without: measured 2 and 0
+      // guided, 26 and 27 plain (local, global; 23 and 22 before the tangential step was cut
+      // where it would fold a face, which unfolds a little less here and folds far fewer faces
+      // on scanner meshes)
+      CHECK((guidance == MD::Guidance::patch ? 5 : 3) * a <= input);
       CHECK(a < b);
       CHECK(all_finite(with));
     }
+  return 0;
+}
+
+// A raw range scan, whose triangulation bridges gaps with slivers of about 20 mean edge lengths:
+// the repair's tangential step, cut where it would fold a face, adds few folds. Measured: 23
+// folded faces in the input, 56 in the output with the repair, 36 without it; 191 with the
+// repair before the cut.
+TEST_CASE(scanner_mesh_gains_few_folds)
+{
+  const std::string scan = shared + "/raw/bunny-scan-bun000.obj";
+  if(!std::filesystem::exists(scan))
+  {
+    std::cout << "  skipped: " << scan << " is not there" << std::endl;
+    return test::skipped;
+  }
+  const Mesh input = load(scan);
+  Mesh with = input, without = input;
+  CHECK(MD::denoise_mesh(with, params::guidance(MD::Guidance::none)));
+  CHECK(MD::denoise_mesh(without, params::guidance(MD::Guidance::none).repair_fold_overs(false)));
+  const std::size_t folded = MD::count_folded_faces(input), a = MD::count_folded_faces(with),
+                    b = MD::count_folded_faces(without);
+  std::cout << "  bunny-scan: folded " << folded << " -> " << a << " (" << b
+            << " without the repair)" << std::endl;
+  CHECK(a <= 3 * folded);
+  CHECK(a <= 2 * b);
+  CHECK(all_finite(with));
   return 0;
 }
 

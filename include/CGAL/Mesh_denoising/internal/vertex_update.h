@@ -109,6 +109,51 @@ inline void free_directions(const std::array<double, 7>* m, std::size_t count,
 // iteration, at two thirds of the extra cost)
 constexpr double tangential_step = 1.0;
 
+// The tangential step is cut so that it folds no face around v that is not folded already.
+// Without the cut, a vertex next to a long sliver (scanner meshes bridge gaps with edges of 20
+// mean edge lengths) jumps towards the sliver's far centroid and folds its small faces.
+//
+// tangential_fraction gives the largest t <= 1 for which every face around v whose normal agrees
+// with its target n keeps at least 1 - tangential_margin of n . 2A (twice its area along n),
+// the other corners held at the positions x of the start of the iteration. Along the step that
+// quantity is affine, n . ((a - x_v - t dt) x (b - x_v - t dt)) = f0 - t f1 with
+// f0 = n . ((a - x_v) x (b - x_v)) and f1 = n . (dt x (b - a)), so the cut is exact. Faces
+// folded against their target (f0 <= 0) are free to unfold. Since |f1| <= |dt| |b - a|, a step
+// no longer than tangential_margin times v's least height f0 / |b - a| over the opposite edges
+// needs no cut. update_vertices checks that first, from heights measured per face (in single
+// precision, well inside the margin), which spares about nine vertices in ten the loop here
+// and its gathers (measured on nefertiti-100k: 10% take it, 1% are cut).
+constexpr double tangential_margin = 0.5;
+
+inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                                  const std::vector<Vec3>& x,
+                                  const std::vector<unsigned char>& corner, Index v,
+                                  const Vec3& dt)
+{
+  double t = 1.0;
+  for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
+  {
+    const Index f = m.vertex_faces.items[k];
+    const std::array<Index, 3>& tri = m.faces[f];
+    const int i = corner[k];
+    const Vec3 a = x[tri[(i + 1) % 3]] - x[v], b = x[tri[(i + 2) % 3]] - x[v];
+    const double f0 = dot(normals[f], cross(a, b));
+    const double f1 = dot(normals[f], cross(dt, b - a));
+    if(f0 > 0 && f1 * t > tangential_margin * f0)
+      t = tangential_margin * f0 / f1;
+  }
+  return t;
+}
+
+// What the tangential term's iterations gather per face besides g_j (see update_vertices):
+// c_j - o, and for each corner the square of its height over the opposite edge along the
+// target normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal).
+struct Centroid_and_heights
+{
+  Vec3 c;
+  std::array<float, 3> height;
+};
+
 // Vertex updating of Sun et al. 2007 (Eq. 8 there): T Jacobi iterations of
 // x_v <- x_v + 1/|F(v)| sum_{j in F(v)} n_j (n_j . (c_j - x_v)), with the centroids c_j of the
 // current positions. Fixed vertices do not move. With `prevent_inversions`, no iteration
@@ -120,12 +165,12 @@ constexpr double tangential_step = 1.0;
 // ring back into it), restricted by P_v (free_directions) to the directions that the target
 // normals around v leave free: the tangent plane on a smooth part, the feature line on a crease,
 // none at a corner. So it does not move the surface where the normals define it, and features
-// stay put.
+// stay put. The step is cut where it would fold a face (tangential_fraction).
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
 // not change: each iteration then gathers one vector per incident face instead of a normal and
-// a centroid (and c_j - o as well where the tangential term is taken). o is the centre of the
+// a centroid (and c_j - o with the heights as well where the tangential term is taken). o is the centre of the
 // bounding box (or `origin`, a point near the mesh), so that the terms stay of the size of the
 // mesh, not of its distance from the origin, and cancel no more than the direct form.
 // Returns false if cancelled.
@@ -142,8 +187,13 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   std::vector<std::array<double, 7>> frame;
   std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
   resize_large(frame, nv);
+  std::vector<unsigned char> corner; // per incidence of vertex_faces, with the tangential term:
+                                     // the vertex's corner in the face
   if(tangential)
+  {
     resize_large(free, nv);
+    resize_large(corner, m.vertex_faces.items.size());
+  }
   for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
     for(std::size_t v = begin; v < end; ++v)
     {
@@ -160,6 +210,12 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
         a[6] = 1.0 / double(e - b);
         for(int c = 0; c < 6; ++c)
           a[c] *= a[6];
+        if(tangential)
+          for(Index k = b; k < e; ++k)
+          {
+            const std::array<Index, 3>& t = m.faces[m.vertex_faces.items[k]];
+            corner[k] = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+          }
       }
       frame[v] = a;
     }
@@ -167,12 +223,42 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
       for(std::size_t v = begin; v < end; v += free_block)
         free_directions(frame.data() + v, std::min(free_block, end - v), free.data() + v);
   });
-  std::vector<Vec3> g, c, step; // c: with the tangential term, c_j - o
+  std::vector<Vec3> g, step;
+  std::vector<Centroid_and_heights> ch; // with the tangential term
   resize_large(g, nf);
   if(tangential)
-    resize_large(c, nf);
-  if(u.prevent_inversions)
+    resize_large(ch, nf);
+  if(u.prevent_inversions || tangential)
     resize_large(step, nv);
+  // The normal term's step of vertex v from the sum s of g over its faces.
+  auto normal_step = [&](std::size_t v, const Vec3& s) {
+    const std::array<double, 7>& a = frame[v];
+    const Vec3 p = x[v] - o;
+    return Vec3{a[6] * s.x - (a[0] * p.x + a[1] * p.y + a[2] * p.z),
+                a[6] * s.y - (a[1] * p.x + a[3] * p.y + a[4] * p.z),
+                a[6] * s.z - (a[2] * p.x + a[4] * p.y + a[5] * p.z)};
+  };
+  // An iteration of the normal term alone. Each vertex reads only its own position and the g of
+  // this iteration, so the step can be applied in the same pass unless it is to be limited first.
+  auto normal_pass = [&]() {
+    for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t v = begin; v < end; ++v)
+      {
+        Vec3 d;
+        if(frame[v][6] != 0)
+        {
+          Vec3 s;
+          for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
+            s += g[m.vertex_faces.items[k]];
+          d = normal_step(v, s);
+        }
+        if(u.prevent_inversions)
+          step[v] = d;
+        else
+          x[v] += d;
+      }
+    });
+  };
   for(unsigned it = 0; it < u.iterations; ++it)
   {
     const bool tangential_now = tangential && (it % 2 == 1 || u.iterations == 1);
@@ -183,52 +269,58 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
         const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
         g[f] = dot(normals[f], cf) * normals[f];
         if(tangential_now)
-          c[f] = cf;
+        {
+          // the edges opposite the corners 2, 0 and 1
+          const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
+          const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
+          ch[f].c = cf;
+          ch[f].height = {float(f0 * f0 / squared_length(e1)), float(f0 * f0 / squared_length(e2)),
+                          float(f0 * f0 / squared_length(e0))};
+          if(!(f0 > 0))
+            ch[f].height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
+        }
       }
     });
-    // Each vertex reads only its own position and the g of this iteration, so the step can be
-    // applied in the same pass unless it is to be limited first.
-    for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t v = begin; v < end; ++v)
-      {
-        const std::array<double, 7>& a = frame[v];
-        Vec3 d;
-        if(a[6] != 0)
+    if(!tangential_now)
+      normal_pass();
+    else
+      // The tangential term reads the positions of the ring (tangential_fraction), so the steps
+      // are applied after the pass.
+      for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t v = begin; v < end; ++v)
         {
-          Vec3 s, sc;
-          const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
-          if(tangential_now)
-            for(Index k = b; k < e; ++k)
+          Vec3 d;
+          if(frame[v][6] != 0)
+          {
+            Vec3 s, sc;
+            double lowest = HUGE_VAL; // the least squared height of the faces around v
+            for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
             {
               const Index f = m.vertex_faces.items[k];
               s += g[f];
-              sc += c[f];
+              sc += ch[f].c;
+              lowest = std::min(lowest, double(ch[f].height[corner[k]]));
             }
-          else
-            for(Index k = b; k < e; ++k)
-              s += g[m.vertex_faces.items[k]];
-          const Vec3 p = x[v] - o;
-          d = Vec3{a[6] * s.x - (a[0] * p.x + a[1] * p.y + a[2] * p.z),
-                   a[6] * s.y - (a[1] * p.x + a[3] * p.y + a[4] * p.z),
-                   a[6] * s.z - (a[2] * p.x + a[4] * p.y + a[5] * p.z)};
-          if(tangential_now)
-          {
+            d = normal_step(v, s);
             const std::array<double, 6>& q = free[v];
-            const Vec3 l = a[6] * sc - p; // to the mean of the centroids
-            d += tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
-                                        q[1] * l.x + q[3] * l.y + q[4] * l.z,
-                                        q[2] * l.x + q[4] * l.y + q[5] * l.z};
+            const Vec3 l = frame[v][6] * sc - (x[v] - o); // to the mean of the centroids
+            const Vec3 dt = tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
+                                                   q[1] * l.x + q[3] * l.y + q[4] * l.z,
+                                                   q[2] * l.x + q[4] * l.y + q[5] * l.z};
+            // a step within the margin times the least height folds no face; a longer one is
+            // cut to what tangential_fraction allows
+            if(squared_length(dt) <= tangential_margin * tangential_margin * lowest)
+              d += dt;
+            else
+              d += tangential_fraction(m, normals, x, corner, Index(v), dt) * dt;
           }
-        }
-        if(u.prevent_inversions)
           step[v] = d;
-        else if(a[6] != 0)
-          x[v] += d;
-      }
-    });
-    if(u.prevent_inversions)
+        }
+      });
+    if(u.prevent_inversions || tangential_now)
     {
-      limit_steps(m, x, step);
+      if(u.prevent_inversions)
+        limit_steps(m, x, step);
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
         for(std::size_t v = begin; v < end; ++v)
           x[v] += step[v];
