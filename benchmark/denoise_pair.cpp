@@ -63,7 +63,7 @@ int main(int argc, char** argv)
   int K = MD::internal::default_normal_iterations, T = MD::internal::default_vertex_iterations;
   int repeat = 1, interleave = -1; // -1: the default
   std::string guidance = "none", output;
-  double radius = 0, sharp_angle = 0;
+  double radius = 0, sharp_angle = 0, max_displacement_mel = 0; // the bound in mean edge lengths of NOISY
   int relaxation = 0;
   bool k_given = false, t_given = false, sigma_given = false, nb_given = false, lambda_given = false;
   double strength = 1;
@@ -90,6 +90,7 @@ int main(int argc, char** argv)
     else if(a == "--cgal-relaxation") relaxation = std::atoi(next().c_str());
     else if(a == "--cgal-sharp-angle") sharp_angle = std::atof(next().c_str());
     else if(a == "--solver") solver = next();
+    else if(a == "--max-displacement") max_displacement_mel = std::atof(next().c_str());
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
@@ -136,11 +137,17 @@ int main(int argc, char** argv)
                     .guidance(guidance == "patch" ? MD::Guidance::patch : MD::Guidance::none)
                     .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
   auto denoise = [&](Mesh& m, const auto& np) {
-    auto with_radius = [&](const auto& q) {
-      if(radius > 0)
-        MD::denoise_mesh(m, q.neighborhood_radius(radius));
+    auto bounded = [&](const auto& q) {
+      if(max_displacement_mel > 0)
+        MD::denoise_mesh(m, q.maximum_displacement(max_displacement_mel * MD::mean_edge_length(noisy)));
       else
         MD::denoise_mesh(m, q);
+    };
+    auto with_radius = [&](const auto& q) {
+      if(radius > 0)
+        bounded(q.neighborhood_radius(radius));
+      else
+        bounded(q);
     };
     if(guidance == "oracle")
       with_radius(np.guidance_normal_map(CGAL::make_property_map(oracle)));

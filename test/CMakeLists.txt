@@ -22,7 +22,7 @@ add_denoising_cases(test_denoising
   lambda_one_returns_input_normals face_area_map_is_used automatic_sigmas zero_iterations_change_nothing cancel_leaves_mesh_unchanged
   bad_parameters_are_rejected degenerate_and_small_inputs result_scales_with_the_input extreme_widths inversion_guard noise_is_seeded noise_kinds metrics_on_hand_computed_cases exponential_is_accurate fused_range_sum_matches_double_precision
   patch_guidance_separates_a_fold guidance_none_is_the_plain_filter radius_neighborhood guided_filter_improves oracle_guidance
-  fold_over_is_unfolded scanner_mesh_gains_few_folds cube_keeps_edges_and_corners)
+  fold_over_is_unfolded scanner_mesh_gains_few_folds maximum_displacement_holds cube_keeps_edges_and_corners)
 
 add_denoising_test_program(test_inputs)
 add_denoising_cases(test_inputs
@@ -73,6 +73,10 @@ if(TARGET bilateral_denoise)
                STDOUT "12946 faces.*local \\(Scheme I\\).*guidance=none \\(automatic\\) sigma_s=[0-9.]+ \\(automatic\\) sigma_c=[0-9.e-]+ \\(automatic\\).*recompute_weights=yes.*interleave=no.*repair_fold_overs=yes.*folded +105 faces in the input, [0-9]+ in the output.*denoise [0-9.]+ s")
   add_cli_test(keep_fold_overs 0 ARGS ${noisy} ${cli_dir}/kept.off --keep-fold-overs OUTPUT ${cli_dir}/kept.off
                EXPECT_OUTPUT ON STDOUT "repair_fold_overs=no.*folded +105 faces in the input")
+  add_cli_test(max_displacement 0 ARGS ${noisy} ${cli_dir}/bounded.off --max-displacement 0.5mel
+               OUTPUT ${cli_dir}/bounded.off EXPECT_OUTPUT ON STDOUT "max_displacement=0.0109852 \\(0.5 mean edge lengths\\)")
+  add_cli_test(bad_max_displacement 2 ARGS ${noisy} ${cli_dir}/x.off --max-displacement 0mel
+               STDERR "--max-displacement must be positive and finite")
   add_cli_test(fixed_weights 0 ARGS ${noisy} ${cli_dir}/fixed.off --fixed-weights --sigma-s 0.3
                OUTPUT ${cli_dir}/fixed.off EXPECT_OUTPUT ON STDOUT "sigma_s=0.3 sigma_c.*recompute_weights=no")
   add_cli_test(global_obj 0 ARGS ${noisy} ${cli_dir}/global.obj --scheme global --lambda 0.01 --sigma-s 0.35

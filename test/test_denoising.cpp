@@ -344,6 +344,12 @@ TEST_CASE(bad_parameters_are_rejected)
   CHECK_THROWS(MD::filter_face_normals_local(m, normals, params::sigma_s(-0.1)), std::invalid_argument);
   CHECK_THROWS(MD::update_vertex_positions(m, normals, params::number_of_vertex_iterations(-1)),
                std::invalid_argument);
+  for(double d : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()})
+  {
+    CHECK_THROWS(MD::denoise_mesh(m, params::maximum_displacement(d)), std::invalid_argument);
+    CHECK_THROWS(MD::update_vertex_positions(m, normals, params::maximum_displacement(d)),
+                 std::invalid_argument);
+  }
   // the guided filter's parameters
   CHECK_THROWS(MD::denoise_mesh(m, params::face_neighborhood(MD::Face_neighborhood::radius).neighborhood_radius(0.0)),
                std::invalid_argument);
@@ -1058,6 +1064,70 @@ TEST_CASE(fold_over_is_unfolded)
       CHECK(a < b);
       CHECK(all_finite(with));
     }
+  return 0;
+}
+
+// maximum_displacement: no vertex ends farther than the bound from its input position, in every
+// method (the guided one moves the vertices in many rounds, each measured from the input), on
+// the shipped fandisk and on a public pair with impulsive noise; the bound costs E_v only where
+// it bites, and the same bound on a scaled copy gives the scaled result.
+TEST_CASE(maximum_displacement_holds)
+{
+  struct Input
+  {
+    std::string name;
+    Mesh noisy, truth;
+  };
+  std::vector<Input> inputs;
+  inputs.push_back({"fandisk_noisy", load(shipped + "/fandisk_noisy.off"), load(shipped + "/fandisk.off")});
+  if(have_shared_data())
+    inputs.push_back({"twelve_gd-0.5-impulsive", load(shared + "/noisy/twelve_gd-0.5-impulsive.obj"),
+                      load(shared + "/clean/twelve.obj")});
+  for(const Input& in : inputs)
+  {
+    const double mel = MD::mean_edge_length(in.truth);
+    for(int method = 0; method < 3; ++method)
+    {
+      const auto base = method == 0   ? params::guidance(MD::Guidance::none).scheme(MD::Scheme::local)
+                        : method == 1 ? params::guidance(MD::Guidance::patch).scheme(MD::Scheme::local)
+                                      : params::guidance(MD::Guidance::none).scheme(MD::Scheme::global);
+      Mesh free = in.noisy;
+      CHECK(MD::denoise_mesh(free, base));
+      double moved = 0;
+      for(auto v : vertices(free))
+        moved = std::max(moved, std::sqrt(CGAL::squared_distance(free.point(v), in.noisy.point(v))));
+      for(double fraction : {0.5, 0.2})
+      {
+        const double d = fraction * mel;
+        Mesh bounded = in.noisy;
+        CHECK(MD::denoise_mesh(bounded, base.maximum_displacement(d)));
+        double worst = 0;
+        for(auto v : vertices(bounded))
+          worst = std::max(worst, std::sqrt(CGAL::squared_distance(bounded.point(v), in.noisy.point(v))));
+        const double e_free = MD::vertex_error<Kernel>(free, in.truth) / mel,
+                     e_bounded = MD::vertex_error<Kernel>(bounded, in.truth) / mel;
+        std::cout << "  " << in.name << ", method " << method << ", bound " << fraction
+                  << " mel: largest move " << worst / mel << " mel (" << moved / mel
+                  << " without the bound), E_v/mel " << e_bounded << " (" << e_free << ")" << std::endl;
+        CHECK(worst <= d * (1 + 1e-12));
+        CHECK(moved > d); // the bound bites
+        CHECK(all_finite(bounded));
+      }
+    }
+  }
+  // the same bound, scaled with the mesh, gives the scaled result
+  const Mesh& noisy = inputs.front().noisy;
+  const double d = 0.3 * MD::mean_edge_length(noisy);
+  Mesh a = noisy, b = noisy;
+  for(auto v : vertices(b))
+    b.point(v) = Point(8 * noisy.point(v).x(), 8 * noisy.point(v).y(), 8 * noisy.point(v).z());
+  CHECK(MD::denoise_mesh(a, params::guidance(MD::Guidance::none).maximum_displacement(d)));
+  CHECK(MD::denoise_mesh(b, params::guidance(MD::Guidance::none).maximum_displacement(8 * d)));
+  double off = 0;
+  for(auto v : vertices(a))
+    off = std::max(off, std::sqrt(CGAL::squared_distance(Point(8 * a.point(v).x(), 8 * a.point(v).y(), 8 * a.point(v).z()), b.point(v))));
+  std::cout << "  scaled by 8: results differ by " << off / (8 * d) << " of the bound" << std::endl;
+  CHECK(off <= 1e-9 * 8 * d);
   return 0;
 }
 

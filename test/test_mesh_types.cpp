@@ -164,6 +164,7 @@ TEST_CASE(mesh_types_agree)
   check_all_mesh_types_agree("global", params::scheme(MD::Scheme::global).lambda(0.01));
   check_all_mesh_types_agree("guided", params::guidance(MD::Guidance::patch).number_of_iterations(6));
   check_all_mesh_types_agree("guided global", params::guidance(MD::Guidance::patch).scheme(MD::Scheme::global));
+  check_all_mesh_types_agree("local, bounded", params::scheme(MD::Scheme::local).maximum_displacement(0.004));
   return 0;
 }
 
@@ -209,6 +210,23 @@ TEST_CASE(parallel_matches_sequential)
         CHECK(different == 0);
       }
     }
+  // with a displacement bound that bites (the guided method moves vertices up to 1.6 mel here)
+  for(const MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
+  {
+    const auto np = params::guidance(guidance).maximum_displacement(0.004);
+    Surface_mesh sequential = input, parallel = input;
+    MD::denoise_mesh<CGAL::Sequential_tag>(sequential, np);
+    {
+#if defined(CGAL_LINKED_WITH_TBB)
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+#endif
+      MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel, np);
+    }
+    std::size_t different = 0;
+    for(auto v : vertices(input))
+      different += parallel.point(v) == sequential.point(v) ? 0 : 1;
+    CHECK(different == 0);
+  }
   // the other public functions take the tag too
   Surface_mesh a = input, b = input;
   auto na = a.add_property_map<Surface_mesh::Face_index, Vector>("f:n").first;

@@ -6,6 +6,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/add_noise.h>
 #include <CGAL/Mesh_denoising/folded_faces.h>
 
 #include "read_input.h"
@@ -53,6 +54,9 @@ struct Options
   std::optional<bool> interleave;
   bool recompute_weights = MD::internal::default_recompute_weights;
   bool repair_fold_overs = MD::internal::default_repair_fold_overs;
+  // --max-displacement: the bound, in mesh units or (in_mel) in mean edge lengths of the input
+  std::optional<double> max_displacement;
+  bool max_displacement_in_mel = false;
   long threads = 0; // 0: all the machine's
 };
 
@@ -105,6 +109,9 @@ void print_help(std::ostream& os)
         "  --keep-fold-overs         turn off the fold-over repair, the vertex update's tangential\n"
         "                            term that unfolds folded faces and keeps features in place\n"
         "                            [repair on]\n"
+        "  --max-displacement D      no vertex ends farther than D from its input position:\n"
+        "                            D in mesh units, or 'Xmel' for X mean edge lengths of the\n"
+        "                            input, e.g. 0.5mel [no bound]\n"
         "  --threads N               threads to use, >= 1 [all; the result is the same for any N]\n"
         "  -h, --help                show this help\n"
         "\nThe tool reports the folded faces of the input and of the output: a face is folded\n"
@@ -233,6 +240,16 @@ std::optional<Options> parse(int argc, char** argv)
     else if(a == "--recompute-weights") o.recompute_weights = true;
     else if(a == "--fixed-weights") o.recompute_weights = false;
     else if(a == "--keep-fold-overs") o.repair_fold_overs = false;
+    else if(a == "--max-displacement")
+    {
+      std::string v = value();
+      o.max_displacement_in_mel = v.size() > 3 && v.compare(v.size() - 3, 3, "mel") == 0;
+      if(o.max_displacement_in_mel)
+        v.resize(v.size() - 3);
+      o.max_displacement = parse_double(a, v);
+      if(!(*o.max_displacement > 0) || !std::isfinite(*o.max_displacement))
+        throw Usage_error("--max-displacement must be positive and finite (got " + v + ")");
+    }
     else if(a == "--threads")
     {
       o.threads = parse_long(a, value());
@@ -358,16 +375,32 @@ int run(Options o)
             << " repair_fold_overs=" << (o.repair_fold_overs ? "yes" : "no");
   if(o.strength != 1)
     std::cout << " strength=" << o.strength;
+  double max_displacement = 0;
+  if(o.max_displacement)
+  {
+    max_displacement = *o.max_displacement;
+    if(o.max_displacement_in_mel)
+      max_displacement *= MD::mean_edge_length(mesh);
+    std::cout << " max_displacement=" << max_displacement;
+    if(o.max_displacement_in_mel)
+      std::cout << " (" << *o.max_displacement << " mean edge lengths)";
+  }
   std::cout << "\n";
   const std::size_t folded_before = MD::count_folded_faces(mesh);
 
   // no two faces share an edge: the spatial term is irrelevant, any width will do
   const auto common = parameters_of(o, r, sigma_s, sigma_c > 0 ? sigma_c : 1.0);
   t = Clock::now();
+  auto bounded = [&](const auto& np) {
+    if(max_displacement > 0)
+      MD::denoise_mesh<Concurrency>(mesh, np.maximum_displacement(max_displacement));
+    else
+      MD::denoise_mesh<Concurrency>(mesh, np);
+  };
   if(radius && radius_used > 0)
-    MD::denoise_mesh<Concurrency>(mesh, common.neighborhood_radius(radius_used));
+    bounded(common.neighborhood_radius(radius_used));
   else
-    MD::denoise_mesh<Concurrency>(mesh, common);
+    bounded(common);
   const double t_denoise = seconds_since(t);
   std::cout << "folded     " << folded_before << " faces in the input, "
             << MD::count_folded_faces(mesh) << " in the output\n";

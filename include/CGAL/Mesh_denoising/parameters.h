@@ -61,7 +61,8 @@ namespace internal_np {
   X(interleave_vertex_updates_t, interleave_vertex_updates,                    \
     interleave_vertex_updates)                                                 \
   X(repair_fold_overs_t, repair_fold_overs, repair_fold_overs)                 \
-  X(strength_t, strength, strength)
+  X(strength_t, strength, strength)                                            \
+  X(maximum_displacement_t, maximum_displacement, maximum_displacement)
 
 #define CGAL_MESH_DENOISING_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_DECLARE_TAG)

@@ -29,7 +29,11 @@ namespace Mesh_denoising {
   normals of its faces leave free, \f$ P_v = (I - M_v)^{128} \f$ with
   \f$ M_v = \frac{1}{|F(v)|} \sum_{j \in F(v)} n_j n_j^T \f$: in the tangent plane on a smooth
   part, along the feature line on a crease, not at all at a corner. So the step does not move the
-  surface where the normals define it, and features stay where they are.
+  surface where the normals define it, and features stay where they are. The step is cut short
+  where it would fold a face that agrees with its target normal (keeping at least half of that
+  face's area along the normal, the face's other corners held): on scanner meshes, whose
+  triangulations bridge gaps with long slivers, the plain step would fold small faces next to
+  them.
 
   \tparam TriangleMesh a model of `FaceListGraph`
   \tparam FaceNormalMap a model of `ReadablePropertyMap` from `face_descriptor` to a vector type
@@ -58,6 +62,14 @@ namespace Mesh_denoising {
                             versions, to the bit}
       \cgalParamType{`bool`}
       \cgalParamDefault{`true`}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_displacement}
+      \cgalParamDescription{no vertex ends farther than this from its input position: each
+                            iteration's step is projected back onto the ball of this radius around
+                            it (the bound holds up to rounding). For metrology, where the result
+                            must stay within a tolerance of the measured points}
+      \cgalParamType{`double`, in mesh units, positive and finite}
+      \cgalParamDefault{no bound}
     \cgalParamNEnd
     \cgalParamNBegin{vertex_is_constrained_map}
       \cgalParamDescription{vertices that must not move, in addition to the boundary vertices}
@@ -96,7 +108,7 @@ bool update_vertex_positions(TriangleMesh& tm, FaceNormalMap face_normals,
   std::vector<internal::Vec3> normals;
   internal::read_face_normals(tm, face_normals, np, p.mesh, normals);
   std::vector<internal::Vec3> x = p.mesh.points;
-  if(!internal::update_vertices(p.mesh, normals, s.vertex_update(), x,
+  if(!internal::update_vertices(p.mesh, normals, s.vertex_update(&p.mesh.points), x,
                                 internal::Progress{&p.callback}, exec))
     return false;
   internal::write_points(tm, p.mesh, x, np);

@@ -80,7 +80,8 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
                        : (progress.end >= 0 ? progress.end : progress.offset + progress.scale);
     const Progress vertex_progress{progress.callback, start + round_share * normal_share,
                                    round_share * (1.0 - normal_share), end};
-    if(!update_vertices(p.mesh, normals, s.vertex_update(), x, vertex_progress, exec, &origin))
+    if(!update_vertices(p.mesh, normals, s.vertex_update(&p.mesh.points), x, vertex_progress, exec,
+                        &origin))
       return false;
   }
   return true;

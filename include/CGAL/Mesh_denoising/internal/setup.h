@@ -69,10 +69,13 @@ struct Settings
   // what the caller left to the defaults that depend on the mesh (resolve_automatic)
   bool iterations_given = false, lambda_given = false;
   double strength = 1; // scales the automatic amount of smoothing
+  double maximum_displacement = HUGE_VAL; // from the input positions, in mesh units
 
-  Vertex_update vertex_update() const
+  // `input`: the positions that maximum_displacement is measured from
+  Vertex_update vertex_update(const std::vector<Vec3>* input = nullptr) const
   {
-    return Vertex_update{vertex_iterations, prevent_face_inversions, repair_fold_overs};
+    return Vertex_update{vertex_iterations, prevent_face_inversions, repair_fold_overs,
+                         maximum_displacement, input};
   }
 };
 
@@ -149,6 +152,12 @@ Settings read_settings(const NamedParameters& np)
     bad_parameter("sigma_c", "must be positive and finite", s.sigma_c);
   if(!(s.lambda > 0 && s.lambda <= 1))
     bad_parameter("lambda", "must be in (0, 1]", s.lambda);
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::maximum_displacement_t>::value)
+  {
+    s.maximum_displacement = CGAL::to_double(get_parameter(np, internal_np::maximum_displacement));
+    if(!(s.maximum_displacement > 0) || !std::isfinite(s.maximum_displacement))
+      bad_parameter("maximum_displacement", "must be positive and finite", s.maximum_displacement);
+  }
   if constexpr(!is_default_parameter<NamedParameters, internal_np::neighborhood_radius_t>::value)
   {
     s.neighborhood_radius = CGAL::to_double(get_parameter(np, internal_np::neighborhood_radius));

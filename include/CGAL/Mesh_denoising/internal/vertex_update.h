@@ -61,7 +61,20 @@ struct Vertex_update
   unsigned iterations = 0;
   bool prevent_inversions = false; // see limit_steps
   bool repair_fold_overs = false;  // the tangential term, see update_vertices
+  // no vertex ends farther than this from its position in `input` (the positions the whole
+  // pipeline started from, which may differ from those of this call's x); HUGE_VAL: no bound
+  double maximum_displacement = HUGE_VAL;
+  const std::vector<Vec3>* input = nullptr;
 };
+
+// Moves x back onto the ball of radius `bound` around `from` where it lies outside.
+inline void keep_within(Vec3& x, const Vec3& from, double bound)
+{
+  const Vec3 r = x - from;
+  const double l2 = squared_length(r);
+  if(l2 > bound * bound)
+    x = from + (bound / std::sqrt(l2)) * r;
+}
 
 constexpr std::size_t free_block = 32; // the vertices free_directions takes at a time
 
@@ -182,6 +195,11 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   if(u.iterations == 0 || nv == 0)
     return true;
   const bool tangential = u.repair_fold_overs;
+  // with maximum_displacement, each step is projected back onto the ball around the input
+  // position (the positions of this call where no input is given)
+  const bool bounded = u.maximum_displacement < HUGE_VAL;
+  const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
+  const std::vector<Vec3>& input = u.input ? *u.input : start;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
   std::vector<std::array<double, 7>> frame;
@@ -255,7 +273,11 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
         if(u.prevent_inversions)
           step[v] = d;
         else
+        {
           x[v] += d;
+          if(bounded)
+            keep_within(x[v], input[v], u.maximum_displacement);
+        }
       }
     });
   };
@@ -323,7 +345,11 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
         limit_steps(m, x, step);
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
         for(std::size_t v = begin; v < end; ++v)
+        {
           x[v] += step[v];
+          if(bounded)
+            keep_within(x[v], input[v], u.maximum_displacement);
+        }
       });
     }
     if(!progress(double(it + 1) / double(u.iterations)))
