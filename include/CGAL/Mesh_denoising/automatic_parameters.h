@@ -97,11 +97,8 @@ Automatic_parameters automatic_parameters(const TriangleMesh& tm,
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
   std::optional<internal::Problem> read;
   const Guidance guidance = internal::resolve_guidance(tm, np, exec, read);
-  const auto resolved = internal::with_guidance(np, guidance);
-  internal::Settings s = internal::read_settings(resolved);
-  internal::Problem p = read ? std::move(*read) : internal::read_mesh(tm, resolved, exec);
-  internal::read_field(tm, s, resolved, p, exec);
-  internal::resolve_automatic(p, s, exec);
+  const auto [s, p] =
+    internal::read_resolved(tm, internal::with_guidance(np, guidance), exec, std::move(read));
   Automatic_parameters a;
   a.noise_level = p.noise_level >= 0 ? p.noise_level : internal::estimate_noise_level(p.mesh, exec);
   a.scheme = s.scheme;

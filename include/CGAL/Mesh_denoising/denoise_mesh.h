@@ -21,10 +21,7 @@ bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execut
 {
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
-  Settings s = read_settings(np);
-  Problem p = read ? std::move(*read) : read_mesh(tm, np, exec);
-  read_field(tm, s, np, p, exec);
-  resolve_automatic(p, s, exec);
+  auto [s, p] = read_resolved(tm, np, exec, std::move(read));
   auto solver = internal::choose_solver(np);
   std::vector<internal::Vec3> x, normals;
   if(!internal::denoise(p, s, solver, x, normals, internal::Progress{&p.callback}, exec))

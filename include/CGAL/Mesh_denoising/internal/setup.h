@@ -22,6 +22,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <type_traits>
 
 namespace CGAL {
@@ -377,6 +378,21 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
   }
   else if(!s.lambda_given)
     s.lambda = std::min(1.0, default_lambda / s.strength);
+}
+
+// The settings of `np` (its guidance resolved: resolve_guidance, with_guidance) and the problem
+// they ask for, with the automatic choices made: what denoise_mesh runs and
+// automatic_parameters reports, read the same way for both. `read`, if set, is the mesh that
+// resolve_guidance read.
+template <typename TriangleMesh, typename NamedParameters>
+std::pair<Settings, Problem> read_resolved(const TriangleMesh& tm, const NamedParameters& np,
+                                           const Execution& exec, std::optional<Problem> read)
+{
+  Settings s = read_settings(np);
+  Problem p = read ? std::move(*read) : read_mesh(tm, np, exec);
+  read_field(tm, s, np, p, exec);
+  resolve_automatic(p, s, exec);
+  return {std::move(s), std::move(p)};
 }
 
 // The bridge back: `normals`, `x` are in the order of `m`, the source's maps in its own.

@@ -183,9 +183,10 @@ struct Centroid_and_heights
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
 // not change: each iteration then gathers one vector per incident face instead of a normal and
-// a centroid (and c_j - o with the heights as well where the tangential term is taken). o is the centre of the
-// bounding box (or `origin`, a point near the mesh), so that the terms stay of the size of the
-// mesh, not of its distance from the origin, and cancel no more than the direct form.
+// a centroid (and c_j - o with the heights as well where the tangential term is taken). o is
+// the centre of the bounding box (or `origin`, a point near the mesh), so that the terms stay of
+// the size of the mesh, not of its distance from the origin, and cancel no more than the direct
+// form.
 // Returns false if cancelled.
 inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
                             const Vertex_update& u, std::vector<Vec3>& x, const Progress& progress,
@@ -296,9 +297,11 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
           const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
           const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
           ch[f].c = cf;
-          ch[f].height = {float(f0 * f0 / squared_length(e1)), float(f0 * f0 / squared_length(e2)),
-                          float(f0 * f0 / squared_length(e0))};
-          if(!(f0 > 0))
+          if(f0 > 0)
+            ch[f].height = {float(f0 * f0 / squared_length(e1)),
+                            float(f0 * f0 / squared_length(e2)),
+                            float(f0 * f0 / squared_length(e0))};
+          else
             ch[f].height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
         }
       }
