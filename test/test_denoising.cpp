@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/generators.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <CGAL/Mesh_denoising/add_noise.h>
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
@@ -1254,6 +1255,173 @@ TEST_CASE(cube_keeps_edges_and_corners)
       CHECK(edge < 0.25);
       CHECK(corner < kept_corner + (guided ? 0.3 : 0.02));
       CHECK(edge < kept_edge + (guided ? 0.05 : 0.02));
+    }
+  }
+  return 0;
+}
+
+// The caller's creases (edge_is_constrained_map): a cube whose 12 edges are constrained and
+// whose other vertices carry noise. Each corner stays exactly where it was, each edge vertex on
+// its edge's line (within 1e-9 of the edge length), and E_v is below that of the same run
+// without the constraint; for the plain and guided local filters and the global scheme, and
+// with each of the three neighbourhoods.
+TEST_CASE(cube_with_constrained_edges)
+{
+  const int n = 12;
+  std::vector<std::array<int, 3>> lattice;
+  const Mesh cube = lattice_cube(n, lattice);
+  // the coordinates of a lattice point on the cube's faces: bit 2k for l[k] == 0, 2k + 1 for n
+  auto on = [&](Mesh::Vertex_index v) {
+    unsigned b = 0;
+    for(int k = 0; k < 3; ++k)
+      b |= (lattice[v][k] == 0 ? 1u : 0u) << (2 * k) | (lattice[v][k] == n ? 1u : 0u) << (2 * k + 1);
+    return b;
+  };
+  auto bits = [](unsigned b) { int c = 0; for(; b; b &= b - 1) ++c; return c; };
+  Mesh noisy = cube;
+  MD::add_noise(noisy, MD::Noise::gaussian, 0.3, 11);
+  for(auto v : vertices(cube))
+    if(bits(on(v)) >= 2)
+      noisy.point(v) = cube.point(v); // no noise on the edges
+  auto creases = noisy.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
+  std::size_t constrained = 0;
+  for(auto e : edges(noisy))
+    if(bits(on(source(halfedge(e, noisy), noisy)) & on(target(halfedge(e, noisy), noisy))) >= 2)
+    {
+      creases[e] = true;
+      ++constrained;
+    }
+  CHECK(constrained == std::size_t(12 * n));
+  const double mel = MD::mean_edge_length(cube);
+  struct Run
+  {
+    const char* name;
+    MD::Guidance guidance;
+    MD::Scheme scheme;
+    MD::Face_neighborhood neighborhood;
+  };
+  const Run runs[] = {{"plain, vertex", MD::Guidance::none, MD::Scheme::local, MD::Face_neighborhood::vertex},
+                      {"plain, edge", MD::Guidance::none, MD::Scheme::local, MD::Face_neighborhood::edge},
+                      {"plain, radius", MD::Guidance::none, MD::Scheme::local, MD::Face_neighborhood::radius},
+                      {"guided", MD::Guidance::patch, MD::Scheme::local, MD::Face_neighborhood::radius},
+                      {"global", MD::Guidance::none, MD::Scheme::global, MD::Face_neighborhood::vertex},
+                      {"global guided", MD::Guidance::patch, MD::Scheme::global, MD::Face_neighborhood::radius}};
+  for(const Run& r : runs)
+  {
+    const auto np = params::guidance(r.guidance).scheme(r.scheme).face_neighborhood(r.neighborhood);
+    Mesh free = noisy, held = noisy;
+    CHECK(MD::denoise_mesh(free, np));
+    CHECK(MD::denoise_mesh(held, np.edge_is_constrained_map(creases)));
+    CHECK(all_finite(held));
+    bool corners_kept = true;
+    double off_line = 0; // of the edge vertices, in edge lengths (1)
+    for(auto v : vertices(held))
+    {
+      const unsigned b = on(v);
+      if(bits(b) == 3)
+        corners_kept = corners_kept && held.point(v) == cube.point(v);
+      else if(bits(b) == 2)
+      {
+        const Point& p = held.point(v);
+        const double x[3] = {p.x(), p.y(), p.z()};
+        double d2 = 0;
+        for(int k = 0; k < 3; ++k)
+          if(b & (3u << (2 * k)))
+          {
+            const double target = (b & (1u << (2 * k))) ? 0.0 : 1.0;
+            d2 += (x[k] - target) * (x[k] - target);
+          }
+        off_line = std::max(off_line, std::sqrt(d2));
+      }
+    }
+    const double ev_free = MD::vertex_error<Kernel>(free, cube) / mel,
+                 ev_held = MD::vertex_error<Kernel>(held, cube) / mel;
+    std::cout << "  " << r.name << ": E_v " << ev_free << " -> " << ev_held
+              << " with the creases; edge vertices within " << off_line << " of their lines, "
+              << "folded " << MD::count_folded_faces(held) << std::endl;
+    CHECK(corners_kept);
+    CHECK(off_line <= 1e-9);
+    CHECK(ev_held < ev_free);
+  }
+  // no edge constrained: the same bits as without the map
+  {
+    auto none = noisy.add_property_map<Mesh::Edge_index, bool>("e:none", false).first;
+    Mesh a = noisy, b = noisy;
+    CHECK(MD::denoise_mesh(a));
+    CHECK(MD::denoise_mesh(b, params::edge_is_constrained_map(none)));
+    bool same = true;
+    for(auto v : vertices(a))
+      same = same && a.point(v) == b.point(v);
+    CHECK(same);
+  }
+  return 0;
+}
+
+// block_gd-0.4 with its true creases: the edges whose faces meet at more than 60 degrees on the
+// clean model, carried over to the noisy one by vertex index (the two files share their vertex
+// order). E_v against the same run without the creases, plain, guided and global, with each
+// crease motion. The crease vertices of this model carry the noise of the rest: kept on their
+// noisy crease lines (Crease_motion::along) they stay noisy and E_v rises, which the test
+// reports; fitted with the others (Crease_motion::fit), E_v drops below the unconstrained run's.
+TEST_CASE(block_with_true_creases)
+{
+  if(!have_shared_data())
+    return test::skipped;
+  const Mesh truth = load(shared + "/clean/block.obj");
+  const Mesh noisy = load(shared + "/noisy/block_gd-0.4.obj");
+  CHECK(num_vertices(truth) == num_vertices(noisy) && num_faces(truth) == num_faces(noisy));
+  const double cos_limit = std::cos(60.0 * CGAL_PI / 180.0);
+  Mesh base = noisy;
+  auto creases = base.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
+  std::size_t count = 0;
+  for(auto e : edges(truth))
+  {
+    const auto h = halfedge(e, truth);
+    if(is_border_edge(h, truth))
+      continue;
+    const Vector a = CGAL::Polygon_mesh_processing::compute_face_normal(face(h, truth), truth);
+    const Vector b = CGAL::Polygon_mesh_processing::compute_face_normal(face(opposite(h, truth), truth), truth);
+    if(a * b >= cos_limit)
+      continue;
+    const auto n = CGAL::halfedge(source(h, truth), target(h, truth), base); // same indices
+    CHECK(n.second);
+    if(n.second)
+    {
+      creases[edge(n.first, base)] = true;
+      ++count;
+    }
+  }
+  std::cout << "  " << count << " crease edges" << std::endl;
+  CHECK(count > 500);
+  const double mel = MD::mean_edge_length(truth);
+  struct Run
+  {
+    const char* name;
+    MD::Guidance guidance;
+    MD::Scheme scheme;
+  };
+  for(const Run& r : {Run{"defaults", MD::Guidance::automatic, MD::Scheme::local},
+                      Run{"plain", MD::Guidance::none, MD::Scheme::local},
+                      Run{"guided", MD::Guidance::patch, MD::Scheme::local},
+                      Run{"global", MD::Guidance::none, MD::Scheme::global}})
+  {
+    const auto np = params::guidance(r.guidance).scheme(r.scheme);
+    Mesh free = base;
+    CHECK(MD::denoise_mesh(free, np));
+    const double ev_free = MD::vertex_error<Kernel>(free, truth) / mel;
+    for(MD::Crease_motion motion : {MD::Crease_motion::along, MD::Crease_motion::fit})
+    {
+      Mesh held = base;
+      CHECK(MD::denoise_mesh(held, np.edge_is_constrained_map(creases).crease_motion(motion)));
+      CHECK(all_finite(held));
+      const double ev_held = MD::vertex_error<Kernel>(held, truth) / mel;
+      std::cout << "  " << r.name << (motion == MD::Crease_motion::fit ? ", fit" : ", along")
+                << ": E_v " << ev_free << " -> " << ev_held << " (" << std::setprecision(3)
+                << 100 * (ev_held / ev_free - 1) << std::setprecision(6) << "%), folded "
+                << MD::count_folded_faces(free) << " -> " << MD::count_folded_faces(held)
+                << std::endl;
+      if(motion == MD::Crease_motion::fit)
+        CHECK(ev_held < 0.97 * ev_free);
     }
   }
   return 0;

@@ -5,6 +5,7 @@
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -111,9 +112,10 @@ double max_difference(const Result& a, const Result& b)
   return d;
 }
 
-// Copies the reference mesh into `Mesh`, denoises it and collects the result.
+// Copies the reference mesh into `Mesh`, denoises it and collects the result. With `creases`,
+// the edges sharper than 30 degrees (PMP::detect_sharp_edges) are given as constrained.
 template <typename Mesh, typename NP>
-Result run(const NP& np)
+Result run(const NP& np, bool creases = false)
 {
   using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
   Mesh m;
@@ -121,8 +123,14 @@ Result run(const NP& np)
   CGAL::copy_face_graph(reference_mesh(), m, CGAL::parameters::default_values(),
                         CGAL::parameters::vertex_point_map(vpm));
   std::map<face_descriptor, Vector> normal_of;
-  CHECK(MD::denoise_mesh(m, np.face_normal_map(boost::make_assoc_property_map(normal_of))
-                              .vertex_point_map(vpm)));
+  const auto full = np.face_normal_map(boost::make_assoc_property_map(normal_of)).vertex_point_map(vpm);
+  auto sharp = get(CGAL::dynamic_edge_property_t<int>(), m); // bool: not for OpenMesh
+  for(auto e : edges(m))
+    put(sharp, e, 0);
+  if(creases)
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30.0, sharp,
+                                                      CGAL::parameters::vertex_point_map(vpm));
+  CHECK(MD::denoise_mesh(m, full.edge_is_constrained_map(sharp)));
   Result r;
   for(auto v : vertices(m))
   {
@@ -135,16 +143,16 @@ Result run(const NP& np)
 }
 
 template <typename NP>
-void check_all_mesh_types_agree(const char* label, const NP& np)
+void check_all_mesh_types_agree(const char* label, const NP& np, bool creases = false)
 {
-  const Result sm = run<Surface_mesh>(np);
-  const double poly = max_difference(sm, run<Polyhedron>(np));
-  const double poly_id = max_difference(sm, run<Polyhedron_with_id>(np));
+  const Result sm = run<Surface_mesh>(np, creases);
+  const double poly = max_difference(sm, run<Polyhedron>(np, creases));
+  const double poly_id = max_difference(sm, run<Polyhedron_with_id>(np, creases));
   std::cout << "  " << label << ": Polyhedron_3 " << poly << ", with ids " << poly_id;
   CHECK(poly < 1e-9);
   CHECK(poly_id < 1e-9);
 #if defined(MESH_DENOISING_HAS_OPENMESH)
-  const double om = max_difference(sm, run<Open_mesh>(np));
+  const double om = max_difference(sm, run<Open_mesh>(np, creases));
   std::cout << ", OpenMesh " << om;
   CHECK(om < 1e-9);
 #endif
@@ -165,6 +173,10 @@ TEST_CASE(mesh_types_agree)
   check_all_mesh_types_agree("guided", params::guidance(MD::Guidance::patch).number_of_iterations(6));
   check_all_mesh_types_agree("guided global", params::guidance(MD::Guidance::patch).scheme(MD::Scheme::global));
   check_all_mesh_types_agree("local, bounded", params::scheme(MD::Scheme::local).maximum_displacement(0.004));
+  check_all_mesh_types_agree("local, creases", params::scheme(MD::Scheme::local), true);
+  check_all_mesh_types_agree("guided, creases fitted",
+                             params::guidance(MD::Guidance::patch).crease_motion(MD::Crease_motion::fit), true);
+  check_all_mesh_types_agree("global, creases", params::scheme(MD::Scheme::global), true);
   return 0;
 }
 
@@ -226,6 +238,31 @@ TEST_CASE(parallel_matches_sequential)
     for(auto v : vertices(input))
       different += parallel.point(v) == sequential.point(v) ? 0 : 1;
     CHECK(different == 0);
+  }
+  // with constrained edges (those sharper than 30 degrees), both crease motions
+  {
+    auto sharp = input.add_property_map<Surface_mesh::Edge_index, bool>("e:sharp", false).first;
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(input, 30.0, sharp);
+    for(const MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
+      for(const MD::Crease_motion motion : {MD::Crease_motion::along, MD::Crease_motion::fit})
+      {
+        const auto np = params::guidance(guidance).crease_motion(motion).edge_is_constrained_map(sharp);
+        Surface_mesh sequential = input;
+        MD::denoise_mesh<CGAL::Sequential_tag>(sequential, np);
+        for(int threads : {1, 2})
+        {
+#if defined(CGAL_LINKED_WITH_TBB)
+          tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+#endif
+          Surface_mesh parallel = input;
+          MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel, np);
+          std::size_t different = 0;
+          for(auto v : vertices(input))
+            different += parallel.point(v) == sequential.point(v) ? 0 : 1;
+          CHECK(different == 0);
+        }
+      }
+    input.remove_property_map(sharp);
   }
   // the other public functions take the tag too
   Surface_mesh a = input, b = input;

@@ -42,6 +42,21 @@ enum class Scheme {
   global ///< Scheme II: one sparse least-squares solve (Eq. 7-10).
 };
 
+/// \ingroup PkgMeshDenoisingRef
+/// How the vertices of the edges in `edge_is_constrained_map` move. Either way, the constrained
+/// edges are barriers of every face neighbourhood, and the tangential step of the fold-over
+/// repair moves such a vertex along its crease only.
+enum class Crease_motion {
+  along, ///< the default: a vertex on exactly two constrained edges moves only along the tangent
+         ///< of its crease line; a vertex where a crease ends, or where three or more meet, does
+         ///< not move. The positions of the creases are kept: for creases that are exact, as
+         ///< on a model made from CAD data.
+  fit    ///< the vertices of constrained edges move as the others do, to fit the filtered normals
+         ///< of their faces, which the barriers keep apart on the two sides of a crease: for
+         ///< creases whose vertices carry the noise of the rest, as when the creases are detected
+         ///< on a scan.
+};
+
 namespace internal_np {
 // Tags of the parameters this package adds to CGAL's list. One enum per tag, as CGAL does.
 #define CGAL_MESH_DENOISING_PARAMETER_LIST(X)                                  \
@@ -62,7 +77,8 @@ namespace internal_np {
     interleave_vertex_updates)                                                 \
   X(repair_fold_overs_t, repair_fold_overs, repair_fold_overs)                 \
   X(strength_t, strength, strength)                                            \
-  X(maximum_displacement_t, maximum_displacement, maximum_displacement)
+  X(maximum_displacement_t, maximum_displacement, maximum_displacement)       \
+  X(crease_motion_t, crease_motion, crease_motion)
 
 #define CGAL_MESH_DENOISING_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_DECLARE_TAG)

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -39,6 +40,14 @@ struct Flat_mesh
   Csr vertex_faces;             // vertex -> incident faces, in increasing face index
   std::vector<Index> vertex_at; // source vertex index -> flat index
   std::vector<Index> face_at;   // source face index -> flat index
+  // The caller's constrained edges (edge_is_constrained_map, read_creases), empty without them.
+  // Per face, bit k set if the edge of its k-th halfedge (from corner k - 1 to corner k) is
+  // constrained; per vertex, the other ends of its two constrained edges for a vertex on exactly
+  // two (no_vertex for the others), and whether a vertex is where a crease ends or three or more
+  // meet (a junction).
+  std::vector<unsigned char> crease;
+  std::vector<std::array<Index, 2>> crease_line;
+  std::vector<char> crease_junction;
 
   std::size_t number_of_vertices() const { return points.size(); }
   std::size_t number_of_faces() const { return faces.size(); }
@@ -259,6 +268,72 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
     if(m.vertex_faces.begin(v) == m.vertex_faces.end(v))
       m.is_fixed[v] = 1;
   return m;
+}
+
+constexpr Index no_vertex = ~Index(0);
+
+// Reads the caller's constrained edges `ecm` (a readable edge property map of `tm`) into `m`,
+// made from `tm` by make_flat_mesh with the face index map `fim`: the crease bits of the faces,
+// the crease lines of the vertices on two constrained edges and the junctions. Nothing is stored
+// if no edge is constrained.
+template <typename TriangleMesh, typename EdgeConstrainedMap, typename FaceIndexMap>
+void read_creases(const TriangleMesh& tm, EdgeConstrainedMap ecm, FaceIndexMap fim, Flat_mesh& m)
+{
+  using edge_descriptor = typename boost::graph_traits<TriangleMesh>::edge_descriptor;
+  using Key = typename boost::property_traits<EdgeConstrainedMap>::key_type;
+  static_assert(std::is_same<Key, edge_descriptor>::value,
+                "edge_is_constrained_map must be a property map whose key is the mesh's "
+                "edge_descriptor");
+  const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
+  std::vector<unsigned char> bits(nf, 0);
+  bool any = false;
+  for(auto f : faces(tm))
+  {
+    unsigned char b = 0;
+    int k = 0;
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      if(get(ecm, edge(h, tm)))
+        b |= static_cast<unsigned char>(1u << k);
+      ++k;
+    }
+    bits[m.face(static_cast<std::size_t>(get(fim, f)))] = b;
+    any = any || b != 0;
+  }
+  if(!any)
+    return;
+  // the constrained edges, each once, as (lower, higher) vertex
+  std::vector<std::pair<Index, Index>> edges;
+  for(std::size_t f = 0; f < nf; ++f)
+    for(int k = 0; k < 3; ++k)
+      if(bits[f] & (1u << k))
+      {
+        const Index u = m.faces[f][(k + 2) % 3], v = m.faces[f][k];
+        edges.emplace_back(std::min(u, v), std::max(u, v));
+      }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<unsigned> count(nv, 0);
+  m.crease_line.assign(nv, {no_vertex, no_vertex});
+  auto add = [&](Index v, Index other) {
+    if(count[v] < 2)
+      m.crease_line[v][count[v]] = other;
+    ++count[v];
+  };
+  for(const auto& e : edges)
+    if(e.first != e.second)
+    {
+      add(e.first, e.second);
+      add(e.second, e.first);
+    }
+  m.crease_junction.assign(nv, 0);
+  for(std::size_t v = 0; v < nv; ++v)
+    if(count[v] != 2)
+    {
+      m.crease_line[v] = {no_vertex, no_vertex};
+      m.crease_junction[v] = count[v] != 0;
+    }
+  m.crease.swap(bits);
 }
 
 // The unit normal (zero for a degenerate face), the centroid and the area of face f at the

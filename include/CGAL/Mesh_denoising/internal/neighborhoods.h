@@ -315,6 +315,89 @@ inline Csr edge_neighbors_from(const Flat_mesh& m, const Csr& vertex_nb, const E
   });
 }
 
+// true if the faces q and r share an edge that is not constrained (Flat_mesh::crease)
+inline bool joined(const Flat_mesh& m, Index q, Index r)
+{
+  const std::array<Index, 3>& a = m.faces[q];
+  const std::array<Index, 3>& b = m.faces[r];
+  bool in[3];
+  for(int c = 0; c < 3; ++c)
+    in[c] = a[c] == b[0] || a[c] == b[1] || a[c] == b[2];
+  for(int k = 0; k < 3; ++k) // the k-th halfedge of q runs from corner k - 1 to corner k
+    if(in[(k + 2) % 3] && in[k] && !(m.crease[q] & (1u << k)))
+      return true;
+  return false;
+}
+
+// The neighbourhoods `rows` (rows in increasing face index, the face itself in its row or not)
+// cut at the caller's constrained edges: row i keeps the faces that can be reached from f_i
+// through faces of the row, each step across an edge that is not constrained. A row whose faces
+// (f_i too) have no constrained edge is kept as it is. Without constrained edges, `rows` is
+// returned unchanged.
+inline Csr cut_at_creases(const Flat_mesh& m, Csr rows, const Execution& exec = {})
+{
+  if(m.crease.empty())
+    return rows;
+  std::vector<char> reached;
+  std::vector<Index> queue;
+  return rows_by_pieces(rows.rows(), exec, [&m, &rows, reached, queue](std::size_t i,
+                                                                         std::vector<Index>& out) mutable {
+    const Index b = rows.begin(i), e = rows.end(i);
+    bool near = m.crease[i] != 0;
+    for(Index k = b; k < e && !near; ++k)
+      near = m.crease[rows.items[k]] != 0;
+    if(!near)
+    {
+      out.insert(out.end(), rows.items.begin() + b, rows.items.begin() + e);
+      return;
+    }
+    const std::size_t n = e - b;
+    reached.assign(n, 0);
+    queue.assign(1, Index(i));
+    for(std::size_t k = 0; k < n; ++k)
+      if(rows.items[b + k] == Index(i))
+        reached[k] = 1;
+    for(std::size_t q = 0; q < queue.size(); ++q)
+      for(std::size_t k = 0; k < n; ++k)
+        if(!reached[k] && joined(m, queue[q], rows.items[b + k]))
+        {
+          reached[k] = 1;
+          queue.push_back(rows.items[b + k]);
+        }
+    for(std::size_t k = 0; k < n; ++k)
+      if(reached[k])
+        out.push_back(rows.items[b + k]);
+  });
+}
+
+// The pairs of `rows` that are in each other's rows: j in N(i) and i in N(j), the rows in
+// increasing face index (for the global scheme's symmetric pattern).
+inline Csr mutual_neighbors(const Csr& rows)
+{
+  const std::size_t n = rows.rows();
+  Csr t; // the transpose, rows in increasing order
+  t.offsets.assign(n + 1, 0);
+  for(Index j : rows.items)
+    ++t.offsets[j + 1];
+  for(std::size_t i = 0; i < n; ++i)
+    t.offsets[i + 1] += t.offsets[i];
+  t.items.resize(rows.items.size());
+  std::vector<Index> at(t.offsets.begin(), t.offsets.end() - 1);
+  for(std::size_t i = 0; i < n; ++i)
+    for(Index k = rows.begin(i); k < rows.end(i); ++k)
+      t.items[at[rows.items[k]]++] = Index(i);
+  Csr u;
+  u.offsets.assign(n + 1, 0);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    std::set_intersection(rows.items.begin() + rows.begin(i), rows.items.begin() + rows.end(i),
+                          t.items.begin() + t.begin(i), t.items.begin() + t.end(i),
+                          std::back_inserter(u.items));
+    u.offsets[i + 1] = Index(u.items.size());
+  }
+  return u;
+}
+
 // Means over the pairs of edge-adjacent faces of the input mesh.
 struct Edge_adjacent_statistics
 {

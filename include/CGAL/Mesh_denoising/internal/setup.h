@@ -71,12 +71,13 @@ struct Settings
   bool iterations_given = false, lambda_given = false;
   double strength = 1; // scales the automatic amount of smoothing
   double maximum_displacement = HUGE_VAL; // from the input positions, in mesh units
+  Crease_motion creases = Crease_motion::along;
 
   // `input`: the positions that maximum_displacement is measured from
   Vertex_update vertex_update(const std::vector<Vec3>* input = nullptr) const
   {
     return Vertex_update{vertex_iterations, prevent_face_inversions, repair_fold_overs,
-                         maximum_displacement, input};
+                         maximum_displacement, input, creases};
   }
 };
 
@@ -136,6 +137,7 @@ Settings read_settings(const NamedParameters& np)
     get_parameter(np, internal_np::prevent_face_inversions), default_prevent_face_inversions);
   s.repair_fold_overs = choose_parameter(get_parameter(np, internal_np::repair_fold_overs),
                                          default_repair_fold_overs);
+  s.creases = choose_parameter(get_parameter(np, internal_np::crease_motion), Crease_motion::along);
   s.interleave = choose_parameter(get_parameter(np, internal_np::interleave_vertex_updates),
                                   guided && s.scheme == Scheme::local);
 
@@ -217,6 +219,9 @@ Problem read_mesh(const TriangleMesh& tm, const NamedParameters& np, const Execu
   Problem p;
   p.callback = to_function(get_parameter(np, CGAL::internal_np::callback));
   p.mesh = make_flat_mesh(tm, vpm, vim, fim, vcm, exec);
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                       CGAL::internal_np::edge_is_constrained_t>::value)
+    read_creases(tm, get_parameter(np, CGAL::internal_np::edge_is_constrained), fim, p.mesh);
   for(const Vec3& x : p.mesh.points)
     if(!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
       throw std::invalid_argument("Mesh_denoising: a vertex has a NaN or infinite coordinate");
@@ -270,16 +275,31 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
   const bool patch = s.guide == Guide_kind::patch;
   const bool need_sums = !(s.sigma_c > 0) || (radius && !(s.neighborhood_radius > 0));
   Edge_sums sums;
+  // the caller's constrained edges cut every neighbourhood (cut_at_creases); the global
+  // scheme's operator wants a symmetric pattern (mutual_neighbors)
+  const bool local = s.scheme == Scheme::local;
+  const bool cut = !p.mesh.crease.empty();
   if(!radius)
+  {
     f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
                                  need_sums ? &sums : nullptr, &f.centroids);
+    if(cut)
+    {
+      f.neighbors = cut_at_creases(p.mesh, std::move(f.neighbors), exec);
+      if(!local)
+        f.neighbors = mutual_neighbors(f.neighbors);
+    }
+  }
   // N_II: the patches of the patch guidance, and where the radius search starts
   Csr vertex_nb;
   if(patch || radius)
     vertex_nb = s.neighborhood == Face_neighborhood::vertex
                   ? f.neighbors
-                  : face_neighbors(p.mesh, true, exec, radius && need_sums ? &sums : nullptr,
-                                   &f.centroids);
+                  : cut_at_creases(p.mesh,
+                                   face_neighbors(p.mesh, true, exec,
+                                                  radius && need_sums ? &sums : nullptr,
+                                                  &f.centroids),
+                                   exec);
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
   if(!(s.sigma_s > 0) && p.noise_level < 0) // the plain filter's automatic width, from it
     p.noise_level = estimate_noise_level(p.mesh, exec);
@@ -292,8 +312,13 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
     p.radius = s.neighborhood_radius > 0 ? s.neighborhood_radius
                                          : guided_radius_factor * e.mean_centroid_distance;
     // the global scheme's operator wants a symmetric pattern without the face itself
-    const bool local = s.scheme == Scheme::local;
     f.neighbors = radius_neighbors(p.mesh, vertex_nb, f.centroids, p.radius, local, !local, exec);
+    if(cut)
+    {
+      f.neighbors = cut_at_creases(p.mesh, std::move(f.neighbors), exec);
+      if(!local)
+        f.neighbors = mutual_neighbors(f.neighbors);
+    }
   }
   if(patch)
     p.patches = make_patches(p.mesh, std::move(vertex_nb), exec);

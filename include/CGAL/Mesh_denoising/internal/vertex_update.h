@@ -7,6 +7,7 @@
 #ifndef CGAL_MESH_DENOISING_INTERNAL_VERTEX_UPDATE_H
 #define CGAL_MESH_DENOISING_INTERNAL_VERTEX_UPDATE_H
 
+#include <CGAL/Mesh_denoising/parameters.h>
 #include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
 
 #include <algorithm>
@@ -65,6 +66,7 @@ struct Vertex_update
   // pipeline started from, which may differ from those of this call's x); HUGE_VAL: no bound
   double maximum_displacement = HUGE_VAL;
   const std::vector<Vec3>* input = nullptr;
+  Crease_motion creases = Crease_motion::along; // how the vertices of constrained edges move
 };
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
@@ -115,6 +117,23 @@ inline void free_directions(const std::array<double, 7>* m, std::size_t count,
   }
   for(std::size_t i = 0; i < count; ++i)
     out[i] = {p[0][i], p[1][i], p[2][i], p[3][i], p[4][i], p[5][i]};
+}
+
+// The unit tangent of the crease line at v (Flat_mesh::crease_line) at the positions x: the
+// difference of the unit vectors to its two crease neighbours, which is the line's direction
+// where the three are collinear; zero where it is not defined (a neighbour at v's place, or both
+// on the same side), and then v does not move.
+inline Vec3 crease_tangent(const Flat_mesh& m, const std::vector<Vec3>& x, std::size_t v)
+{
+  const std::array<Index, 2>& e = m.crease_line[v];
+  Vec3 a = x[e[0]] - x[v], b = x[e[1]] - x[v], t;
+  if(normalize(a) && normalize(b))
+  {
+    t = a - b;
+    if(!normalize(t))
+      t = Vec3{};
+  }
+  return t;
 }
 
 // The step of the tangential term, as a fraction of the way to the mean of the face centroids;
@@ -169,8 +188,11 @@ struct Centroid_and_heights
 
 // Vertex updating of Sun et al. 2007 (Eq. 8 there): T Jacobi iterations of
 // x_v <- x_v + 1/|F(v)| sum_{j in F(v)} n_j (n_j . (c_j - x_v)), with the centroids c_j of the
-// current positions. Fixed vertices do not move. With `prevent_inversions`, no iteration
-// inverts a face (see limit_steps).
+// current positions. Fixed vertices do not move. On the caller's constrained edges, with
+// Crease_motion::along, a vertex on a crease line moves along the line only, its steps projected
+// on the line's tangent (crease_tangent), and a junction does not move; with
+// Crease_motion::fit, they take the normal term's step like any other vertex. With
+// `prevent_inversions`, no iteration inverts a face (see limit_steps).
 //
 // With `repair_fold_overs`, every second iteration (and a single one) adds a tangential term that
 // unfolds folded faces: mu P_v (1/|F(v)| sum_j c_j - x_v), a step of mu = tangential_step towards
@@ -178,7 +200,8 @@ struct Centroid_and_heights
 // ring back into it), restricted by P_v (free_directions) to the directions that the target
 // normals around v leave free: the tangent plane on a smooth part, the feature line on a crease,
 // none at a corner. So it does not move the surface where the normals define it, and features
-// stay put. The step is cut where it would fold a face (tangential_fraction).
+// stay put. On the caller's creases, the tangential step is along the crease line, and none at
+// a junction, whatever the crease motion. The step is cut where it would fold a face (tangential_fraction).
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
@@ -196,6 +219,8 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   if(u.iterations == 0 || nv == 0)
     return true;
   const bool tangential = u.repair_fold_overs;
+  const bool creases = !m.crease_line.empty(); // the caller's constrained edges
+  const bool slide = creases && u.creases == Crease_motion::along;
   // with maximum_displacement, each step is projected back onto the ball around the input
   // position (the positions of this call where no input is given)
   const bool bounded = u.maximum_displacement < HUGE_VAL;
@@ -218,7 +243,8 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
     {
       const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
       std::array<double, 7> a{};
-      if(!m.is_fixed[v] && b != e)
+      // with Crease_motion::along, a junction of the caller's creases does not move
+      if(!m.is_fixed[v] && b != e && !(slide && m.crease_junction[v]))
       {
         for(Index k = b; k < e; ++k)
         {
@@ -244,6 +270,15 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   });
   std::vector<Vec3> g, step;
   std::vector<Centroid_and_heights> ch; // with the tangential term
+  // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
+  // of the iteration (zero for a vertex on no crease line), which its steps are projected on
+  std::vector<Vec3> tangent;
+  if(creases)
+    resize_large(tangent, nv);
+  auto along_crease = [&](std::size_t v, const Vec3& d) {
+    return m.crease_line[v][0] != no_vertex ? dot(d, tangent[v]) * tangent[v]
+                                            : (m.crease_junction[v] ? Vec3{} : d);
+  };
   resize_large(g, nf);
   if(tangential)
     resize_large(ch, nf);
@@ -270,6 +305,8 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
           for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
             s += g[m.vertex_faces.items[k]];
           d = normal_step(v, s);
+          if(slide)
+            d = along_crease(v, d);
         }
         if(u.prevent_inversions)
           step[v] = d;
@@ -285,6 +322,12 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   for(unsigned it = 0; it < u.iterations; ++it)
   {
     const bool tangential_now = tangential && (it % 2 == 1 || u.iterations == 1);
+    if(creases)
+      for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t v = begin; v < end; ++v)
+          if(m.crease_line[v][0] != no_vertex)
+            tangent[v] = crease_tangent(m, x, v);
+      });
     for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
       for(std::size_t f = begin; f < end; ++f)
       {
@@ -327,11 +370,15 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
               lowest = std::min(lowest, double(ch[f].height[corner[k]]));
             }
             d = normal_step(v, s);
+            if(slide)
+              d = along_crease(v, d);
             const std::array<double, 6>& q = free[v];
             const Vec3 l = frame[v][6] * sc - (x[v] - o); // to the mean of the centroids
-            const Vec3 dt = tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
-                                                   q[1] * l.x + q[3] * l.y + q[4] * l.z,
-                                                   q[2] * l.x + q[4] * l.y + q[5] * l.z};
+            Vec3 dt = tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
+                                             q[1] * l.x + q[3] * l.y + q[4] * l.z,
+                                             q[2] * l.x + q[4] * l.y + q[5] * l.z};
+            if(creases) // along the crease line only, whatever the crease motion
+              dt = along_crease(v, dt);
             // a step within the margin times the least height folds no face; a longer one is
             // cut to what tangential_fraction allows
             if(squared_length(dt) <= tangential_margin * tangential_margin * lowest)
