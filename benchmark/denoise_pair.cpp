@@ -5,6 +5,8 @@
 //                [--solver cg|eigen-cg|ldlt] [--repeat N] [--guidance none|patch|oracle]
 //                [--neighborhood vertex|edge|radius] [--radius R] [--interleave 0|1]
 //                [--keep-fold-overs] [--write OUT] [--cgal-relaxation N [--cgal-sharp-angle A]]
+//                [--max-displacement X] [--creases true|detected [--crease-angle A]
+//                [--crease-motion along|fit]]
 //   Without --guidance, the plain filter with the options given; with --guidance patch, the
 //   guided method's defaults for what is not given; oracle: the clean mesh's normals as the
 //   guidance field (guidance_normal_map), with the guided defaults.
@@ -14,12 +16,17 @@
 //   (open-boundary vertices constrained; with --cgal-sharp-angle A, the edges whose dihedral
 //   angle exceeds A degrees too, from detect_sharp_edges), the alternative to the fold-over
 //   repair that doc/results.md compares it with.
+//   --max-displacement X: maximum_displacement of X mean edge lengths of NOISY.
+//   --creases: edge_is_constrained_map with the edges whose faces meet at more than A degrees
+//   (45 by default): `true`, on CLEAN, carried over by vertex index; `detected`, by
+//   detect_sharp_edges on a copy of NOISY denoised at strength 0.5 (outside the time).
 // Prints the noise level estimate, then one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
 // time of the library call (no I/O) over N runs.
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 
@@ -66,7 +73,8 @@ int main(int argc, char** argv)
   double radius = 0, sharp_angle = 0, max_displacement_mel = 0; // the bound in mean edge lengths of NOISY
   int relaxation = 0;
   bool k_given = false, t_given = false, sigma_given = false, nb_given = false, lambda_given = false;
-  double strength = 1;
+  double strength = 1, crease_angle = 45;
+  std::string creases, crease_motion = "fit";
   bool recompute = MD::internal::default_recompute_weights, prevent = false, repair = true;
   for(int i = 3; i < argc; ++i)
   {
@@ -91,6 +99,9 @@ int main(int argc, char** argv)
     else if(a == "--cgal-sharp-angle") sharp_angle = std::atof(next().c_str());
     else if(a == "--solver") solver = next();
     else if(a == "--max-displacement") max_displacement_mel = std::atof(next().c_str());
+    else if(a == "--creases") creases = next();
+    else if(a == "--crease-angle") crease_angle = std::atof(next().c_str());
+    else if(a == "--crease-motion") crease_motion = next();
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
@@ -122,6 +133,42 @@ int main(int argc, char** argv)
                                 clean.point(target(next(h, clean), clean)));
     oracle.push_back(n / std::sqrt(n.squared_length()));
   }
+  // the caller's creases, on NOISY's edges
+  auto crease = noisy.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
+  std::size_t crease_count = 0;
+  if(creases == "true")
+  {
+    for(auto e : edges(clean))
+    {
+      const auto h = halfedge(e, clean);
+      if(CGAL::is_border_edge(h, clean))
+        continue;
+      const auto a = CGAL::Polygon_mesh_processing::compute_face_normal(face(h, clean), clean);
+      const auto b = CGAL::Polygon_mesh_processing::compute_face_normal(face(opposite(h, clean), clean), clean);
+      const auto same = CGAL::halfedge(source(h, clean), target(h, clean), noisy);
+      if(a * b < std::cos(crease_angle * CGAL_PI / 180.0) && same.second)
+        crease[edge(same.first, noisy)] = true;
+    }
+  }
+  else if(creases == "detected")
+  {
+    Mesh light = noisy;
+    MD::denoise_mesh(light, MD::parameters::strength(0.5));
+    auto sharp = light.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(light, crease_angle, sharp);
+    for(auto e : edges(noisy))
+      crease[e] = sharp[e];
+  }
+  else if(!creases.empty())
+  {
+    std::fprintf(stderr, "--creases takes true or detected\n");
+    return 2;
+  }
+  for(auto e : edges(noisy))
+    crease_count += crease[e] ? 1 : 0;
+  if(!creases.empty())
+    std::printf("%zu constrained edges (%s, over %g degrees), crease motion %s\n", crease_count,
+                creases.c_str(), crease_angle, crease_motion.c_str());
   const auto nb = neighborhood == "edge" ? MD::Face_neighborhood::edge
                   : neighborhood == "radius" ? MD::Face_neighborhood::radius
                                              : MD::Face_neighborhood::vertex;
@@ -143,11 +190,18 @@ int main(int argc, char** argv)
       else
         MD::denoise_mesh(m, q);
     };
-    auto with_radius = [&](const auto& q) {
-      if(radius > 0)
-        bounded(q.neighborhood_radius(radius));
+    auto with_creases = [&](const auto& q) {
+      if(!creases.empty())
+        bounded(q.edge_is_constrained_map(crease).crease_motion(
+          crease_motion == "along" ? MD::Crease_motion::along : MD::Crease_motion::fit));
       else
         bounded(q);
+    };
+    auto with_radius = [&](const auto& q) {
+      if(radius > 0)
+        with_creases(q.neighborhood_radius(radius));
+      else
+        with_creases(q);
     };
     if(guidance == "oracle")
       with_radius(np.guidance_normal_map(CGAL::make_property_map(oracle)));

@@ -1,6 +1,6 @@
 # Each example is a short program to copy. CGAL_MESH_DENOISING_DATA points them at the shipped meshes.
 foreach(example denoise_surface_mesh global_scheme_with_solver polyhedron_without_ids
-                filter_normals_only add_noise guided_and_joint_filtering)
+                filter_normals_only add_noise guided_and_joint_filtering denoise_with_creases)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENOISING_TBB_TARGET})
   target_compile_definitions(${example} PRIVATE CGAL_MESH_DENOISING_DATA="${MESH_DENOISING_DATA_DIR}")
@@ -14,7 +14,7 @@ if(BUILD_TESTING)
   set(example_dir ${CMAKE_CURRENT_BINARY_DIR}/runs)
   file(MAKE_DIRECTORY ${example_dir})
   foreach(example denoise_surface_mesh global_scheme_with_solver polyhedron_without_ids filter_normals_only
-                  guided_and_joint_filtering)
+                  guided_and_joint_filtering denoise_with_creases)
     add_test(NAME example.${example} COMMAND ${example} WORKING_DIRECTORY ${example_dir})
   endforeach()
   add_test(NAME example.add_noise

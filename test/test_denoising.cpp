@@ -1260,8 +1260,8 @@ TEST_CASE(cube_keeps_edges_and_corners)
   return 0;
 }
 
-// The caller's creases (edge_is_constrained_map): a cube whose 12 edges are constrained and
-// whose other vertices carry noise. Each corner stays exactly where it was, each edge vertex on
+// The caller's creases (edge_is_constrained_map) with Crease_motion::along: a cube whose 12
+// edges are constrained and whose other vertices carry noise. Each corner stays exactly where it was, each edge vertex on
 // its edge's line (within 1e-9 of the edge length), and E_v is below that of the same run
 // without the constraint; for the plain and guided local filters and the global scheme, and
 // with each of the three neighbourhoods.
@@ -1311,7 +1311,7 @@ TEST_CASE(cube_with_constrained_edges)
     const auto np = params::guidance(r.guidance).scheme(r.scheme).face_neighborhood(r.neighborhood);
     Mesh free = noisy, held = noisy;
     CHECK(MD::denoise_mesh(free, np));
-    CHECK(MD::denoise_mesh(held, np.edge_is_constrained_map(creases)));
+    CHECK(MD::denoise_mesh(held, np.edge_is_constrained_map(creases).crease_motion(MD::Crease_motion::along)));
     CHECK(all_finite(held));
     bool corners_kept = true;
     double off_line = 0; // of the edge vertices, in edge lengths (1)

@@ -47,14 +47,14 @@ enum class Scheme {
 /// edges are barriers of every face neighbourhood, and the tangential step of the fold-over
 /// repair moves such a vertex along its crease only.
 enum class Crease_motion {
-  along, ///< the default: a vertex on exactly two constrained edges moves only along the tangent
-         ///< of its crease line; a vertex where a crease ends, or where three or more meet, does
-         ///< not move. The positions of the creases are kept: for creases that are exact, as
-         ///< on a model made from CAD data.
-  fit    ///< the vertices of constrained edges move as the others do, to fit the filtered normals
-         ///< of their faces, which the barriers keep apart on the two sides of a crease: for
-         ///< creases whose vertices carry the noise of the rest, as when the creases are detected
-         ///< on a scan.
+  fit,  ///< the default: the vertices of constrained edges move as the others do, to fit the
+        ///< filtered normals of their faces, which the barriers keep apart on the two sides of a
+        ///< crease. For creases whose vertices carry the noise of the rest: a scan, creases
+        ///< detected on it or carried over from a CAD model.
+  along ///< a vertex on exactly two constrained edges moves only along the tangent of its crease
+        ///< line; a vertex where a crease ends, or where three or more meet, does not move. The
+        ///< positions of the creases are kept: for creases that are exact, as on a model made
+        ///< from CAD data with noise elsewhere. On noisy creases it keeps their noise.
 };
 
 namespace internal_np {

@@ -71,7 +71,7 @@ struct Settings
   bool iterations_given = false, lambda_given = false;
   double strength = 1; // scales the automatic amount of smoothing
   double maximum_displacement = HUGE_VAL; // from the input positions, in mesh units
-  Crease_motion creases = Crease_motion::along;
+  Crease_motion creases = Crease_motion::fit;
 
   // `input`: the positions that maximum_displacement is measured from
   Vertex_update vertex_update(const std::vector<Vec3>* input = nullptr) const
@@ -137,7 +137,7 @@ Settings read_settings(const NamedParameters& np)
     get_parameter(np, internal_np::prevent_face_inversions), default_prevent_face_inversions);
   s.repair_fold_overs = choose_parameter(get_parameter(np, internal_np::repair_fold_overs),
                                          default_repair_fold_overs);
-  s.creases = choose_parameter(get_parameter(np, internal_np::crease_motion), Crease_motion::along);
+  s.creases = choose_parameter(get_parameter(np, internal_np::crease_motion), Crease_motion::fit);
   s.interleave = choose_parameter(get_parameter(np, internal_np::interleave_vertex_updates),
                                   guided && s.scheme == Scheme::local);
 

@@ -66,7 +66,7 @@ struct Vertex_update
   // pipeline started from, which may differ from those of this call's x); HUGE_VAL: no bound
   double maximum_displacement = HUGE_VAL;
   const std::vector<Vec3>* input = nullptr;
-  Crease_motion creases = Crease_motion::along; // how the vertices of constrained edges move
+  Crease_motion creases = Crease_motion::fit; // how the vertices of constrained edges move
 };
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
