@@ -329,19 +329,50 @@ inline bool joined(const Flat_mesh& m, Index q, Index r)
   return false;
 }
 
+// Per face, the face across each of its edges (the k-th halfedge's, from corner k - 1 to corner
+// k): no_face on a border, many_faces on an edge of three or more faces.
+constexpr Index no_face = ~Index(0), many_faces = ~Index(1);
+
+inline std::vector<std::array<Index, 3>> faces_across(const Flat_mesh& m, const Execution& exec)
+{
+  std::vector<std::array<Index, 3>> across;
+  resize_large(across, m.number_of_faces());
+  for_blocks(exec, m.number_of_faces(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t f = b; f < e; ++f)
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index u = m.faces[f][(k + 2) % 3], w = m.faces[f][k];
+        Index found = no_face;
+        for(Index q = m.vertex_faces.begin(u); q < m.vertex_faces.end(u); ++q)
+        {
+          const Index g = m.vertex_faces.items[q];
+          const std::array<Index, 3>& t = m.faces[g];
+          if(g != Index(f) && (t[0] == w || t[1] == w || t[2] == w))
+            found = found == no_face ? g : many_faces;
+        }
+        across[f][k] = found;
+      }
+  });
+  return across;
+}
+
 // The neighbourhoods `rows` (rows in increasing face index, the face itself in its row or not)
 // cut at the caller's constrained edges: row i keeps the faces that can be reached from f_i
 // through faces of the row, each step across an edge that is not constrained. A row whose faces
 // (f_i too) have no constrained edge is kept as it is. Without constrained edges, `rows` is
-// returned unchanged.
+// returned unchanged. The search steps across the faces' edges (faces_across), in time linear
+// in the row.
 inline Csr cut_at_creases(const Flat_mesh& m, Csr rows, const Execution& exec = {})
 {
   if(m.crease.empty())
     return rows;
+  const std::vector<std::array<Index, 3>> across = faces_across(m, exec);
+  // scratch, copied for each run: per face, the last row that holds it and whether it is
+  // reached (sized on first use, so that the copies are empty)
+  std::vector<Index> member, queue;
   std::vector<char> reached;
-  std::vector<Index> queue;
-  return rows_by_pieces(rows.rows(), exec, [&m, &rows, reached, queue](std::size_t i,
-                                                                         std::vector<Index>& out) mutable {
+  return rows_by_pieces(rows.rows(), exec, [&m, &rows, &across, member, reached,
+                                            queue](std::size_t i, std::vector<Index>& out) mutable {
     const Index b = rows.begin(i), e = rows.end(i);
     bool near = m.crease[i] != 0;
     for(Index k = b; k < e && !near; ++k)
@@ -351,22 +382,48 @@ inline Csr cut_at_creases(const Flat_mesh& m, Csr rows, const Execution& exec = 
       out.insert(out.end(), rows.items.begin() + b, rows.items.begin() + e);
       return;
     }
-    const std::size_t n = e - b;
-    reached.assign(n, 0);
-    queue.assign(1, Index(i));
-    for(std::size_t k = 0; k < n; ++k)
-      if(rows.items[b + k] == Index(i))
-        reached[k] = 1;
+    if(member.empty())
+    {
+      member.assign(m.number_of_faces(), no_face);
+      reached.assign(m.number_of_faces(), 0);
+    }
+    const Index me = Index(i);
+    for(Index k = b; k < e; ++k)
+    {
+      member[rows.items[k]] = me;
+      reached[rows.items[k]] = 0;
+    }
+    member[i] = me;
+    reached[i] = 1;
+    queue.assign(1, me);
+    auto reach = [&](Index r) {
+      if(member[r] == me && !reached[r])
+      {
+        reached[r] = 1;
+        queue.push_back(r);
+      }
+    };
     for(std::size_t q = 0; q < queue.size(); ++q)
-      for(std::size_t k = 0; k < n; ++k)
-        if(!reached[k] && joined(m, queue[q], rows.items[b + k]))
+    {
+      const Index f = queue[q];
+      for(int k = 0; k < 3; ++k)
+      {
+        if(m.crease[f] & (1u << k))
+          continue;
+        const Index r = across[f][k];
+        if(r == many_faces) // a non-manifold edge: every face of the row on it
         {
-          reached[k] = 1;
-          queue.push_back(rows.items[b + k]);
+          for(Index j = b; j < e; ++j)
+            if(joined(m, f, rows.items[j]))
+              reach(rows.items[j]);
         }
-    for(std::size_t k = 0; k < n; ++k)
-      if(reached[k])
-        out.push_back(rows.items[b + k]);
+        else if(r != no_face)
+          reach(r);
+      }
+    }
+    for(Index k = b; k < e; ++k)
+      if(reached[rows.items[k]])
+        out.push_back(rows.items[k]);
   });
 }
 
