@@ -1427,6 +1427,109 @@ TEST_CASE(block_with_true_creases)
   return 0;
 }
 
+// A face range (denoise_mesh(faces, tm, np) and the filters): the faces of one half of the
+// shipped fandisk. The vertices with a face outside (the region's border and everything beyond)
+// keep their positions to the bit, and the filters give the faces outside their input normals;
+// E_v drops; the whole mesh as the range gives the bits of the call without one; a face of
+// another mesh is refused and the mesh is unchanged.
+TEST_CASE(face_range_is_a_region)
+{
+  const Mesh truth = load(shipped + "/fandisk.off");
+  const Mesh noisy = load(shipped + "/fandisk_noisy.off");
+  const double mel = MD::mean_edge_length(truth);
+  std::vector<double> xs;
+  for(auto f : faces(noisy))
+    xs.push_back(CGAL::centroid(noisy.point(source(halfedge(f, noisy), noisy)),
+                                noisy.point(target(halfedge(f, noisy), noisy)),
+                                noisy.point(target(next(halfedge(f, noisy), noisy), noisy))).x());
+  std::vector<double> sorted = xs;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  std::vector<Mesh::Face_index> region;
+  std::vector<char> inside(num_faces(noisy), 0);
+  for(auto f : faces(noisy))
+    if(xs[f.idx()] < median)
+    {
+      region.push_back(f);
+      inside[f.idx()] = 1;
+    }
+  // the vertices that may move: all their faces inside
+  std::vector<char> movable(num_vertices(noisy), 1);
+  for(auto f : faces(noisy))
+    if(!inside[f.idx()])
+      for(auto v : vertices_around_face(halfedge(f, noisy), noisy))
+        movable[v.idx()] = 0;
+  struct Run
+  {
+    const char* name;
+    MD::Guidance guidance;
+    MD::Scheme scheme;
+  };
+  const double ev_input = MD::vertex_error<Kernel>(noisy, truth) / mel;
+  for(const Run& r : {Run{"plain", MD::Guidance::none, MD::Scheme::local},
+                      Run{"guided", MD::Guidance::patch, MD::Scheme::local},
+                      Run{"global", MD::Guidance::none, MD::Scheme::global}})
+  {
+    const auto np = params::guidance(r.guidance).scheme(r.scheme);
+    Mesh m = noisy, whole = noisy, all = noisy;
+    CHECK(MD::denoise_mesh(region, m, np));
+    CHECK(MD::denoise_mesh(whole, np));
+    CHECK(MD::denoise_mesh(faces(all), all, np));
+    bool outside_kept = true, all_same = true;
+    std::size_t moved = 0;
+    for(auto v : vertices(m))
+    {
+      if(!movable[v.idx()])
+        outside_kept = outside_kept && m.point(v) == noisy.point(v);
+      moved += m.point(v) != noisy.point(v) ? 1 : 0;
+      all_same = all_same && all.point(v) == whole.point(v);
+    }
+    const double ev = MD::vertex_error<Kernel>(m, truth) / mel,
+                 ev_whole = MD::vertex_error<Kernel>(whole, truth) / mel;
+    std::cout << "  " << r.name << ": E_v " << ev_input << " -> " << ev << " with half the faces ("
+              << ev_whole << " with all), " << moved << " vertices moved" << std::endl;
+    CHECK(outside_kept);
+    CHECK(all_same);
+    CHECK(moved > num_vertices(noisy) / 3);
+    CHECK(ev < ev_input && ev > ev_whole);
+  }
+  // the filters alone: the faces outside keep their normals
+  for(bool global : {false, true})
+  {
+    Mesh m = noisy;
+    auto out = m.add_property_map<Mesh::Face_index, Vector>("f:out").first;
+    if(global)
+      CHECK(MD::filter_face_normals_global(region, m, out));
+    else
+      CHECK(MD::filter_face_normals_local(region, m, out));
+    bool kept = true, changed = false;
+    for(auto f : faces(m))
+    {
+      const Vector n = CGAL::Polygon_mesh_processing::compute_face_normal(f, noisy);
+      const double d = std::sqrt((out[f] - n).squared_length());
+      if(!inside[f.idx()])
+        kept = kept && d < 1e-12;
+      else
+        changed = changed || d > 1e-3;
+    }
+    CHECK(kept);
+    CHECK(changed);
+  }
+  // a face of another mesh, whose index is past this one's
+  {
+    Mesh bigger = noisy;
+    CGAL::make_triangle(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), bigger);
+    std::vector<Mesh::Face_index> stranger{*std::prev(faces(bigger).end())};
+    Mesh m = noisy;
+    CHECK_THROWS(MD::denoise_mesh(stranger, m), std::invalid_argument);
+    bool same = true;
+    for(auto v : vertices(m))
+      same = same && m.point(v) == noisy.point(v);
+    CHECK(same);
+  }
+  return 0;
+}
+
 // The automatic parameters: automatic_parameters reports what denoise_mesh uses (the same bits
 // when they are given by hand), the noise estimate follows the noise, ignores scale and threads,
 // strength scales the amount of smoothing, and a bad strength is refused.

@@ -115,7 +115,7 @@ double max_difference(const Result& a, const Result& b)
 // Copies the reference mesh into `Mesh`, denoises it and collects the result. With `creases`,
 // the edges sharper than 30 degrees (PMP::detect_sharp_edges) are given as constrained.
 template <typename Mesh, typename NP>
-Result run(const NP& np, bool creases = false)
+Result run(const NP& np, bool creases = false, bool region = false)
 {
   using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
   Mesh m;
@@ -130,7 +130,14 @@ Result run(const NP& np, bool creases = false)
   if(creases)
     CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30.0, sharp,
                                                       CGAL::parameters::vertex_point_map(vpm));
-  CHECK(MD::denoise_mesh(m, full.edge_is_constrained_map(sharp)));
+  if(region) // the first half of the faces, in the order of the copy
+  {
+    std::vector<face_descriptor> half(faces(m).begin(), faces(m).end());
+    half.resize(half.size() / 2);
+    CHECK(MD::denoise_mesh(half, m, full.edge_is_constrained_map(sharp)));
+  }
+  else
+    CHECK(MD::denoise_mesh(m, full.edge_is_constrained_map(sharp)));
   Result r;
   for(auto v : vertices(m))
   {
@@ -143,16 +150,17 @@ Result run(const NP& np, bool creases = false)
 }
 
 template <typename NP>
-void check_all_mesh_types_agree(const char* label, const NP& np, bool creases = false)
+void check_all_mesh_types_agree(const char* label, const NP& np, bool creases = false,
+                                bool region = false)
 {
-  const Result sm = run<Surface_mesh>(np, creases);
-  const double poly = max_difference(sm, run<Polyhedron>(np, creases));
-  const double poly_id = max_difference(sm, run<Polyhedron_with_id>(np, creases));
+  const Result sm = run<Surface_mesh>(np, creases, region);
+  const double poly = max_difference(sm, run<Polyhedron>(np, creases, region));
+  const double poly_id = max_difference(sm, run<Polyhedron_with_id>(np, creases, region));
   std::cout << "  " << label << ": Polyhedron_3 " << poly << ", with ids " << poly_id;
   CHECK(poly < 1e-9);
   CHECK(poly_id < 1e-9);
 #if defined(MESH_DENOISING_HAS_OPENMESH)
-  const double om = max_difference(sm, run<Open_mesh>(np, creases));
+  const double om = max_difference(sm, run<Open_mesh>(np, creases, region));
   std::cout << ", OpenMesh " << om;
   CHECK(om < 1e-9);
 #endif
@@ -177,6 +185,9 @@ TEST_CASE(mesh_types_agree)
   check_all_mesh_types_agree("guided, creases fitted",
                              params::guidance(MD::Guidance::patch).crease_motion(MD::Crease_motion::fit), true);
   check_all_mesh_types_agree("global, creases", params::scheme(MD::Scheme::global), true);
+  check_all_mesh_types_agree("local, region", params::scheme(MD::Scheme::local), false, true);
+  check_all_mesh_types_agree("guided global, region",
+                             params::guidance(MD::Guidance::patch).scheme(MD::Scheme::global), false, true);
   return 0;
 }
 
@@ -263,6 +274,27 @@ TEST_CASE(parallel_matches_sequential)
         }
       }
     input.remove_property_map(sharp);
+  }
+  // a region: the first half of the faces
+  {
+    std::vector<Surface_mesh::Face_index> half(faces(input).begin(), faces(input).end());
+    half.resize(half.size() / 2);
+    for(const MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
+    {
+      const auto np = params::guidance(guidance);
+      Surface_mesh sequential = input, parallel = input;
+      MD::denoise_mesh<CGAL::Sequential_tag>(half, sequential, np);
+      {
+#if defined(CGAL_LINKED_WITH_TBB)
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+#endif
+        MD::denoise_mesh<CGAL::Parallel_if_available_tag>(half, parallel, np);
+      }
+      std::size_t different = 0;
+      for(auto v : vertices(input))
+        different += parallel.point(v) == sequential.point(v) ? 0 : 1;
+      CHECK(different == 0);
+    }
   }
   // the other public functions take the tag too
   Surface_mesh a = input, b = input;

@@ -93,13 +93,40 @@ bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execut
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters>
-bool denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+std::enable_if_t<internal::is_named_parameters<NamedParameters>::value, bool>
+denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
   std::optional<internal::Problem> read;
   const Guidance guidance = internal::resolve_guidance(tm, np, exec, read);
   return internal::denoise_mesh_with(tm, internal::with_guidance(np, guidance), exec,
                                      std::move(read));
+}
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Denoises the region `faces` of `tm`, as `denoise_mesh(tm, np)` does the whole mesh: only the
+  faces of the range are filtered, and only the vertices whose faces are all in the range move.
+  The vertices on the region's border, and everything outside it, stay as they were, to the bit.
+  The neighbourhoods stop at the region's border: no face inside averages the normal of a face
+  outside, which would pull the region towards the noise it is to lose (measured in
+  doc/reference.md, "Regions"). The automatic parameters are measured on the region's vertices.
+  The cost is that of the whole mesh.
+
+  \tparam FaceRange a range of `face_descriptor` of `tm`
+  \throws std::invalid_argument for a face whose index is not one of `tm`'s, and as
+          `denoise_mesh(tm, np)`; `tm` is unchanged then.
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value, bool>
+denoise_mesh(const FaceRange& faces, TriangleMesh& tm,
+             const NamedParameters& np = parameters::default_values())
+{
+  const std::vector<char> mask =
+    internal::region_mask(faces, tm, CGAL::get_initialized_face_index_map(tm, np));
+  return denoise_mesh<ConcurrencyTag>(tm, internal::with_region(np, &mask));
 }
 
 } // namespace Mesh_denoising

@@ -229,7 +229,8 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
-bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normals,
+std::enable_if_t<internal::is_named_parameters<NamedParameters>::value, bool>
+filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normals,
                                const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
@@ -242,6 +243,7 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
   if(!internal::filter_normals_local(p.field, p.sigma_s, p.sigma_c, s.normal_iterations,
                                      s.recompute_weights, p.guide(), normals, progress, exec))
     return false;
+  internal::keep_outside_normals(p.mesh, p.field.normals, normals);
   internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), p.mesh, normals,
                                face_normals);
   return true;
@@ -296,7 +298,8 @@ bool filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normal
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
-bool filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_normals,
+std::enable_if_t<internal::is_named_parameters<NamedParameters>::value, bool>
+filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_normals,
                                 const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
@@ -308,11 +311,56 @@ bool filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_norma
   std::vector<internal::Vec3> normals;
   internal::filter_normals_global(p.field, p.sigma_s, p.sigma_c, s.lambda, p.guide(), solver,
                                   normals, exec);
+  internal::keep_outside_normals(p.mesh, p.field.normals, normals);
   if(!internal::Progress{&p.callback}(1.0))
     return false;
   internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), p.mesh, normals,
                                face_normals);
   return true;
+}
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Filters the normals of the region `faces` of `tm` only, with the local scheme: the
+  neighbourhoods stop at the region's border, and the faces outside keep their normals.
+  `face_normals` receives every face's normal (those outside unchanged).
+
+  \tparam FaceRange a range of `face_descriptor` of `tm`
+  \throws std::invalid_argument for a face whose index is not one of `tm`'s, and as the
+          overload without a range.
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
+          typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
+std::enable_if_t<!internal::is_named_parameters<FaceNormalMap>::value, bool>
+filter_face_normals_local(const FaceRange& faces, const TriangleMesh& tm, FaceNormalMap face_normals,
+                          const NamedParameters& np = parameters::default_values())
+{
+  const std::vector<char> mask =
+    internal::region_mask(faces, tm, CGAL::get_initialized_face_index_map(tm, np));
+  return filter_face_normals_local<ConcurrencyTag>(tm, face_normals, internal::with_region(np, &mask));
+}
+
+/*!
+  \ingroup PkgMeshDenoisingRef
+
+  Filters the normals of the region `faces` of `tm` only, with the global scheme: the
+  neighbourhoods stop at the region's border, and the faces outside keep their normals.
+  `face_normals` receives every face's normal.
+
+  \tparam FaceRange a range of `face_descriptor` of `tm`
+  \throws std::invalid_argument for a face whose index is not one of `tm`'s, and as the
+          overload without a range.
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
+          typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
+std::enable_if_t<!internal::is_named_parameters<FaceNormalMap>::value, bool>
+filter_face_normals_global(const FaceRange& faces, const TriangleMesh& tm, FaceNormalMap face_normals,
+                           const NamedParameters& np = parameters::default_values())
+{
+  const std::vector<char> mask =
+    internal::region_mask(faces, tm, CGAL::get_initialized_face_index_map(tm, np));
+  return filter_face_normals_global<ConcurrencyTag>(tm, face_normals, internal::with_region(np, &mask));
 }
 
 } // namespace Mesh_denoising

@@ -48,6 +48,9 @@ struct Flat_mesh
   std::vector<unsigned char> crease;
   std::vector<std::array<Index, 2>> crease_line;
   std::vector<char> crease_junction;
+  // The region of the overloads with a face range, per face (empty: the whole mesh). The faces
+  // outside keep their normals, and only the vertices whose faces are all inside move.
+  std::vector<char> in_region;
 
   std::size_t number_of_vertices() const { return points.size(); }
   std::size_t number_of_faces() const { return faces.size(); }
@@ -334,6 +337,29 @@ void read_creases(const TriangleMesh& tm, EdgeConstrainedMap ecm, FaceIndexMap f
       m.crease_junction[v] = count[v] != 0;
     }
   m.crease.swap(bits);
+}
+
+// Restricts `m` to the region `mask` (per source face index, 1 inside): records it per face and
+// fixes every vertex of a face outside, so that only the vertices whose faces are all inside
+// move (those on the region's border stay).
+inline void restrict_to_region(const std::vector<char>& mask, Flat_mesh& m)
+{
+  m.in_region.assign(m.number_of_faces(), 0);
+  for(std::size_t f = 0; f < mask.size(); ++f)
+    m.in_region[m.face(f)] = mask[f] != 0;
+  for(std::size_t f = 0; f < m.number_of_faces(); ++f)
+    if(!m.in_region[f])
+      for(Index v : m.faces[f])
+        m.is_fixed[v] = 1;
+}
+
+// The faces outside the region of `m` (if any) given back their normals `input` in `out`.
+inline void keep_outside_normals(const Flat_mesh& m, const std::vector<Vec3>& input,
+                                 std::vector<Vec3>& out)
+{
+  for(std::size_t f = 0; f < m.in_region.size(); ++f)
+    if(!m.in_region[f])
+      out[f] = input[f];
 }
 
 // The unit normal (zero for a degenerate face), the centroid and the area of face f at the

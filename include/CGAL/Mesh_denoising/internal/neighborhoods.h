@@ -427,6 +427,28 @@ inline Csr cut_at_creases(const Flat_mesh& m, Csr rows, const Execution& exec = 
   });
 }
 
+// The rows for a region (Flat_mesh::in_region): the rows of the faces outside emptied, so that
+// they keep their normals, and the faces outside left out of the rows inside, so that the
+// neighbourhoods stop at the region's border. (Reading the faces outside, fixed at their
+// normals, was measured worse on the four public pairs tried: within three rings of the border
+// it pulls the region towards the outside's noise; doc/reference.md, "Regions".) The rows stay
+// symmetric where they were.
+inline Csr region_rows(const Flat_mesh& m, const Csr& rows)
+{
+  Csr r;
+  r.offsets.assign(rows.rows() + 1, 0);
+  r.items.reserve(rows.items.size());
+  for(std::size_t i = 0; i < rows.rows(); ++i)
+  {
+    if(m.in_region[i])
+      for(Index k = rows.begin(i); k < rows.end(i); ++k)
+        if(m.in_region[rows.items[k]])
+          r.items.push_back(rows.items[k]);
+    r.offsets[i + 1] = Index(r.items.size());
+  }
+  return r;
+}
+
 // The pairs of `rows` that are in each other's rows: j in N(i) and i in N(j), the rows in
 // increasing face index (for the global scheme's symmetric pattern).
 inline Csr mutual_neighbors(const Csr& rows)

@@ -75,6 +75,7 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
     }
     else
       filter_normals_global(field, p.sigma_s, p.sigma_c, s.lambda, guide, solver, normals, exec);
+    keep_outside_normals(p.mesh, field.normals, normals); // the faces outside a region
     // the last round ends where the caller's share ends, exactly
     const double end = r + 1 < rounds ? -1.0
                        : (progress.end >= 0 ? progress.end : progress.offset + progress.scale);

@@ -27,7 +27,47 @@
 
 namespace CGAL {
 namespace Mesh_denoising {
+namespace internal_np {
+// The region of the overloads that take a face range: a const std::vector<char>*, per face index
+// of the source mesh, 1 for the faces of the range. Not a public parameter.
+enum region_t { region };
+} // namespace internal_np
 namespace internal {
+
+// true for a named parameter pack (CGAL's or this package's), which tells the overloads with a
+// face range from those without one
+template <typename T, typename Tag, typename Base>
+std::true_type named_parameters_test(const CGAL::Named_function_parameters<T, Tag, Base>*);
+std::false_type named_parameters_test(...);
+template <typename T>
+using is_named_parameters =
+  decltype(named_parameters_test(static_cast<const std::remove_cv_t<T>*>(nullptr)));
+
+// The region of `faces` in `tm` as a mask over the face indices of `fim`. Throws
+// std::invalid_argument for a face whose index is not one of tm's.
+template <typename FaceRange, typename TriangleMesh, typename FaceIndexMap>
+std::vector<char> region_mask(const FaceRange& faces, const TriangleMesh& tm, FaceIndexMap fim)
+{
+  const std::size_t nf = num_faces(tm);
+  std::vector<char> mask(nf, 0);
+  for(const auto& f : faces)
+  {
+    const std::size_t i = static_cast<std::size_t>(get(fim, f));
+    if(i >= nf)
+      throw std::invalid_argument("Mesh_denoising: the face range holds a face that is not one of "
+                                  "the mesh's (its index is out of range)");
+    mask[i] = 1;
+  }
+  return mask;
+}
+
+// `np` with the region `mask` added.
+template <typename NamedParameters>
+Named_parameters<const std::vector<char>*, internal_np::region_t, NamedParameters>
+with_region(const NamedParameters& np, const std::vector<char>* mask)
+{
+  return Named_parameters<const std::vector<char>*, internal_np::region_t, NamedParameters>(mask, np);
+}
 
 // Defaults, chosen with the benchmark suite (doc/results.md) and documented with the public
 // functions and in the README. sigma_s and sigma_c are automatic unless given.
@@ -222,6 +262,8 @@ Problem read_mesh(const TriangleMesh& tm, const NamedParameters& np, const Execu
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters,
                                                        CGAL::internal_np::edge_is_constrained_t>::value)
     read_creases(tm, get_parameter(np, CGAL::internal_np::edge_is_constrained), fim, p.mesh);
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::region_t>::value)
+    restrict_to_region(*get_parameter(np, internal_np::region), p.mesh);
   for(const Vec3& x : p.mesh.points)
     if(!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
       throw std::invalid_argument("Mesh_denoising: a vertex has a NaN or infinite coordinate");
@@ -300,6 +342,8 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
                                                   radius && need_sums ? &sums : nullptr,
                                                   &f.centroids),
                                    exec);
+  if(!p.mesh.in_region.empty() && (patch || radius)) // the patches stop at a region's border too
+    vertex_nb = region_rows(p.mesh, vertex_nb);
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
   if(!(s.sigma_s > 0) && p.noise_level < 0) // the plain filter's automatic width, from it
     p.noise_level = estimate_noise_level(p.mesh, exec);
@@ -322,6 +366,8 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
   }
   if(patch)
     p.patches = make_patches(p.mesh, std::move(vertex_nb), exec);
+  if(!p.mesh.in_region.empty())
+    f.neighbors = region_rows(p.mesh, f.neighbors);
 }
 
 template <typename TriangleMesh, typename NamedParameters>
