@@ -6,7 +6,7 @@
 //                [--neighborhood vertex|edge|radius] [--radius R] [--interleave 0|1]
 //                [--keep-fold-overs] [--write OUT] [--cgal-relaxation N [--cgal-sharp-angle A]]
 //                [--max-displacement X] [--creases true|detected [--crease-angle A]
-//                [--crease-motion along|fit]]
+//                [--crease-motion along|fit]] [--region half]
 //   Without --guidance, the plain filter with the options given; with --guidance patch, the
 //   guided method's defaults for what is not given; oracle: the clean mesh's normals as the
 //   guidance field (guidance_normal_map), with the guided defaults.
@@ -20,8 +20,14 @@
 //   --creases: edge_is_constrained_map with the edges whose faces meet at more than A degrees
 //   (45 by default): `true`, on CLEAN, carried over by vertex index; `detected`, by
 //   detect_sharp_edges on a copy of NOISY denoised at strength 0.5 (outside the time).
+//   --region half: denoise_mesh(faces, tm, np) on the faces whose centroid has x below the
+//   median; also prints the mean distance to CLEAN (in mean edge lengths) of the region's moving
+//   vertices within three rings of its border, and of the others.
 // Prints the noise level estimate, then one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
 // time of the library call (no I/O) over N runs.
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -74,7 +80,7 @@ int main(int argc, char** argv)
   int relaxation = 0;
   bool k_given = false, t_given = false, sigma_given = false, nb_given = false, lambda_given = false;
   double strength = 1, crease_angle = 45;
-  std::string creases, crease_motion = "fit";
+  std::string creases, crease_motion = "fit", region_kind;
   bool recompute = MD::internal::default_recompute_weights, prevent = false, repair = true;
   for(int i = 3; i < argc; ++i)
   {
@@ -100,6 +106,7 @@ int main(int argc, char** argv)
     else if(a == "--solver") solver = next();
     else if(a == "--max-displacement") max_displacement_mel = std::atof(next().c_str());
     else if(a == "--creases") creases = next();
+    else if(a == "--region") region_kind = next();
     else if(a == "--crease-angle") crease_angle = std::atof(next().c_str());
     else if(a == "--crease-motion") crease_motion = next();
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
@@ -169,6 +176,38 @@ int main(int argc, char** argv)
   if(!creases.empty())
     std::printf("%zu constrained edges (%s, over %g degrees), crease motion %s\n", crease_count,
                 creases.c_str(), crease_angle, crease_motion.c_str());
+  // the region: the faces whose centroid has x below the median
+  std::vector<Mesh::Face_index> region;
+  std::vector<int> ring(num_vertices(noisy), 1000); // rings from the region's border
+  if(!region_kind.empty())
+  {
+    if(region_kind != "half")
+    {
+      std::fprintf(stderr, "--region takes half\n");
+      return 2;
+    }
+    std::vector<double> xs;
+    for(auto f : faces(noisy))
+    {
+      const auto h = halfedge(f, noisy);
+      xs.push_back(CGAL::centroid(noisy.point(source(h, noisy)), noisy.point(target(h, noisy)),
+                                  noisy.point(target(next(h, noisy), noisy))).x());
+    }
+    std::vector<double> sorted = xs;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for(auto f : faces(noisy))
+      if(xs[f.idx()] < median)
+        region.push_back(f);
+      else
+        for(auto v : vertices_around_face(halfedge(f, noisy), noisy))
+          ring[v.idx()] = 0;
+    for(int r = 1; r <= 3; ++r)
+      for(auto v : vertices(noisy))
+        if(ring[v.idx()] == r - 1)
+          for(auto w : vertices_around_target(halfedge(v, noisy), noisy))
+            ring[w.idx()] = std::min(ring[w.idx()], r);
+  }
   const auto nb = neighborhood == "edge" ? MD::Face_neighborhood::edge
                   : neighborhood == "radius" ? MD::Face_neighborhood::radius
                                              : MD::Face_neighborhood::vertex;
@@ -184,11 +223,17 @@ int main(int argc, char** argv)
                     .guidance(guidance == "patch" ? MD::Guidance::patch : MD::Guidance::none)
                     .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
   auto denoise = [&](Mesh& m, const auto& np) {
+    auto call = [&](const auto& q) {
+      if(region_kind.empty())
+        MD::denoise_mesh(m, q);
+      else
+        MD::denoise_mesh(region, m, q);
+    };
     auto bounded = [&](const auto& q) {
       if(max_displacement_mel > 0)
-        MD::denoise_mesh(m, q.maximum_displacement(max_displacement_mel * MD::mean_edge_length(noisy)));
+        call(q.maximum_displacement(max_displacement_mel * MD::mean_edge_length(noisy)));
       else
-        MD::denoise_mesh(m, q);
+        call(q);
     };
     auto with_creases = [&](const auto& q) {
       if(!creases.empty())
@@ -244,6 +289,26 @@ int main(int argc, char** argv)
     return 1;
   }
   const double mel = MD::mean_edge_length(clean);
+  if(!region_kind.empty())
+  {
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+    Tree truth(faces(clean).first, faces(clean).second, clean);
+    truth.accelerate_distance_queries();
+    double band = 0, inner = 0;
+    std::size_t in_band = 0, in_inner = 0;
+    for(auto v : vertices(m))
+    {
+      const int r = ring[v.idx()];
+      if(r == 0)
+        continue;
+      const double d = std::sqrt(CGAL::to_double(truth.squared_distance(m.point(v)))) / mel;
+      (r <= 3 ? band : inner) += d;
+      ++(r <= 3 ? in_band : in_inner);
+    }
+    std::printf("region of %zu faces: within three rings of its border %.4f, further in %.4f\n",
+                region.size(), band / double(std::max<std::size_t>(in_band, 1)),
+                inner / double(std::max<std::size_t>(in_inner, 1)));
+  }
   const MD::Normal_error before = MD::normal_error<Kernel>(noisy, clean);
   const MD::Normal_error after = MD::normal_error<Kernel>(m, clean);
   std::printf("%s faces=%zu scheme=%s solver=%s guidance=%s interleave=%d sigma_s=%g K=%d T=%d lambda=%g nb=%s recompute=%d prevent=%d repair=%d: "
