@@ -77,6 +77,9 @@ if(TARGET bilateral_denoise)
                EXPECT_OUTPUT ON STDOUT "repair_fold_overs=no.*folded +105 faces in the input")
   add_cli_test(max_displacement 0 ARGS ${noisy} ${cli_dir}/bounded.off --max-displacement 0.5mel
                OUTPUT ${cli_dir}/bounded.off EXPECT_OUTPUT ON STDOUT "max_displacement=0.0109852 \\(0.5 mean edge lengths\\)")
+  add_cli_test(creases 0 ARGS ${noisy} ${cli_dir}/creases.off --creases 45 OUTPUT ${cli_dir}/creases.off
+               EXPECT_OUTPUT ON STDOUT "creases +[0-9]+ edges over 45 degrees .*crease_motion=fit.*folded +105 faces in the input")
+  add_cli_test(bad_creases 2 ARGS ${noisy} ${cli_dir}/x.off --creases 0 STDERR "--creases takes an angle in degrees")
   add_cli_test(bad_max_displacement 2 ARGS ${noisy} ${cli_dir}/x.off --max-displacement 0mel
                STDERR "--max-displacement must be positive and finite")
   add_cli_test(fixed_weights 0 ARGS ${noisy} ${cli_dir}/fixed.off --fixed-weights --sigma-s 0.3

@@ -4,6 +4,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
 #include <CGAL/Mesh_denoising/add_noise.h>
@@ -57,6 +58,10 @@ struct Options
   // --max-displacement: the bound, in mesh units or (in_mel) in mean edge lengths of the input
   std::optional<double> max_displacement;
   bool max_displacement_in_mel = false;
+  // --creases: constrain the edges sharper than this many degrees, detected on a lightly
+  // denoised copy
+  std::optional<double> crease_angle;
+  MD::Crease_motion crease_motion = MD::Crease_motion::fit;
   long threads = 0; // 0: all the machine's
 };
 
@@ -112,6 +117,12 @@ void print_help(std::ostream& os)
         "  --max-displacement D      no vertex ends farther than D from its input position:\n"
         "                            D in mesh units, or 'Xmel' for X mean edge lengths of the\n"
         "                            input, e.g. 0.5mel [no bound]\n"
+        "  --creases A               keep the creases sharp: the edges whose faces meet at more\n"
+        "                            than A degrees on a copy denoised at strength 0.5 (CGAL's\n"
+        "                            detect_sharp_edges) become constrained edges, which no\n"
+        "                            neighbourhood crosses [none]\n"
+        "  --crease-motion fit|along how the crease vertices move: fit the filtered normals like\n"
+        "                            the others, or only along their crease lines [fit]\n"
         "  --threads N               threads to use, >= 1 [all; the result is the same for any N]\n"
         "  -h, --help                show this help\n"
         "\nThe tool reports the folded faces of the input and of the output: a face is folded\n"
@@ -240,6 +251,15 @@ std::optional<Options> parse(int argc, char** argv)
     else if(a == "--recompute-weights") o.recompute_weights = true;
     else if(a == "--fixed-weights") o.recompute_weights = false;
     else if(a == "--keep-fold-overs") o.repair_fold_overs = false;
+    else if(a == "--creases")
+    {
+      const std::string v = value();
+      o.crease_angle = parse_double(a, v);
+      if(!(*o.crease_angle > 0 && *o.crease_angle < 180))
+        throw Usage_error("--creases takes an angle in degrees, in (0, 180) (got " + v + ")");
+    }
+    else if(a == "--crease-motion")
+      o.crease_motion = parse_choice<MD::Crease_motion>(a, value(), {{"fit", MD::Crease_motion::fit}, {"along", MD::Crease_motion::along}});
     else if(a == "--max-displacement")
     {
       std::string v = value();
@@ -387,21 +407,46 @@ int run(Options o)
   }
   std::cout << "\n";
   const std::size_t folded_before = MD::count_folded_faces(mesh);
+  // the creases, on a lightly denoised copy (same indices), as constrained edges of `mesh`
+  auto creases = mesh.add_property_map<Mesh::Edge_index, bool>("e:bilateral_denoise_crease", false).first;
+  if(o.crease_angle)
+  {
+    t = Clock::now();
+    Mesh light = mesh;
+    MD::denoise_mesh<Concurrency>(light, MD::parameters::strength(0.5));
+    auto sharp = light.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(light, *o.crease_angle, sharp);
+    std::size_t count = 0;
+    for(auto e : edges(mesh))
+      count += (creases[e] = sharp[e]) ? 1 : 0;
+    std::cout << "creases    " << count << " edges over " << *o.crease_angle
+              << " degrees (detected on a copy denoised at strength 0.5, "
+              << std::fixed << std::setprecision(3) << seconds_since(t) << " s), crease_motion="
+              << (o.crease_motion == MD::Crease_motion::fit ? "fit" : "along") << "\n"
+              << std::defaultfloat << std::setprecision(6);
+  }
 
   // no two faces share an edge: the spatial term is irrelevant, any width will do
   const auto common = parameters_of(o, r, sigma_s, sigma_c > 0 ? sigma_c : 1.0);
   t = Clock::now();
-  auto bounded = [&](const auto& np) {
-    if(max_displacement > 0)
-      MD::denoise_mesh<Concurrency>(mesh, np.maximum_displacement(max_displacement));
+  auto with_creases = [&](const auto& np) {
+    if(o.crease_angle)
+      MD::denoise_mesh<Concurrency>(mesh, np.edge_is_constrained_map(creases).crease_motion(o.crease_motion));
     else
       MD::denoise_mesh<Concurrency>(mesh, np);
+  };
+  auto bounded = [&](const auto& np) {
+    if(max_displacement > 0)
+      with_creases(np.maximum_displacement(max_displacement));
+    else
+      with_creases(np);
   };
   if(radius && radius_used > 0)
     bounded(common.neighborhood_radius(radius_used));
   else
     bounded(common);
   const double t_denoise = seconds_since(t);
+  mesh.remove_property_map(creases);
   std::cout << "folded     " << folded_before << " faces in the input, "
             << MD::count_folded_faces(mesh) << " in the output\n";
 
