@@ -191,6 +191,33 @@ TEST_CASE(mesh_types_agree)
   return 0;
 }
 
+namespace {
+
+// Runs denoise(mesh, tag) with CGAL::Sequential_tag, then with Parallel_if_available_tag on 1 and
+// on 2 threads; returns the larger number of vertices in which a parallel run differs.
+template <typename Denoise>
+std::size_t thread_differences(const Surface_mesh& input, const Denoise& denoise)
+{
+  Surface_mesh sequential = input;
+  denoise(sequential, CGAL::Sequential_tag());
+  std::size_t worst = 0;
+  for(int threads : {1, 2})
+  {
+#if defined(CGAL_LINKED_WITH_TBB)
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+#endif
+    Surface_mesh parallel = input;
+    denoise(parallel, CGAL::Parallel_if_available_tag());
+    std::size_t different = 0;
+    for(auto v : vertices(input))
+      different += parallel.point(v) == sequential.point(v) ? 0 : 1;
+    worst = std::max(worst, different);
+  }
+  return worst;
+}
+
+} // namespace
+
 // The parallel kernels give the sequential result to the last bit, with 1 and with 2 threads.
 TEST_CASE(parallel_matches_sequential)
 {
@@ -209,70 +236,33 @@ TEST_CASE(parallel_matches_sequential)
       shifted.point(v) = shifted.point(v) + Vector(3, 0, 0);
     input.join(shifted);
   }
+  // denoise_mesh with `np`, on the whole mesh or on a face range
+  auto whole = [](const auto& np) {
+    return [np](Surface_mesh& m, auto tag) { MD::denoise_mesh<decltype(tag)>(m, np); };
+  };
   for(const MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
   for(const MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
     for(const bool recompute : {true, false})
     {
-      const auto np = params::scheme(scheme).recompute_weights(recompute).number_of_iterations(8)
-                        .guidance(guidance);
-      Surface_mesh sequential = input;
-      MD::denoise_mesh<CGAL::Sequential_tag>(sequential, np);
-      for(int threads : {1, 2})
-      {
-#if defined(CGAL_LINKED_WITH_TBB)
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-#endif
-        Surface_mesh parallel = input;
-        MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel, np);
-        std::size_t different = 0;
-        for(auto v : vertices(input))
-          different += parallel.point(v) == sequential.point(v) ? 0 : 1;
-        if(different > 0)
-          std::cerr << "guidance " << int(guidance) << ", scheme " << int(scheme) << ", recompute " << recompute << ", " << threads
-                    << " threads: " << different << " vertices differ" << std::endl;
-        CHECK(different == 0);
-      }
+      const std::size_t different = thread_differences(
+        input, whole(params::scheme(scheme).recompute_weights(recompute).number_of_iterations(8)
+                       .guidance(guidance)));
+      if(different > 0)
+        std::cerr << "guidance " << int(guidance) << ", scheme " << int(scheme) << ", recompute "
+                  << recompute << ": " << different << " vertices differ" << std::endl;
+      CHECK(different == 0);
     }
   // with a displacement bound that bites (the guided method moves vertices up to 1.6 mel here)
   for(const MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
-  {
-    const auto np = params::guidance(guidance).maximum_displacement(0.004);
-    Surface_mesh sequential = input, parallel = input;
-    MD::denoise_mesh<CGAL::Sequential_tag>(sequential, np);
-    {
-#if defined(CGAL_LINKED_WITH_TBB)
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-#endif
-      MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel, np);
-    }
-    std::size_t different = 0;
-    for(auto v : vertices(input))
-      different += parallel.point(v) == sequential.point(v) ? 0 : 1;
-    CHECK(different == 0);
-  }
+    CHECK(thread_differences(input, whole(params::guidance(guidance).maximum_displacement(0.004))) == 0);
   // with constrained edges (those sharper than 30 degrees), both crease motions
   {
     auto sharp = input.add_property_map<Surface_mesh::Edge_index, bool>("e:sharp", false).first;
     CGAL::Polygon_mesh_processing::detect_sharp_edges(input, 30.0, sharp);
     for(const MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
       for(const MD::Crease_motion motion : {MD::Crease_motion::along, MD::Crease_motion::fit})
-      {
-        const auto np = params::guidance(guidance).crease_motion(motion).edge_is_constrained_map(sharp);
-        Surface_mesh sequential = input;
-        MD::denoise_mesh<CGAL::Sequential_tag>(sequential, np);
-        for(int threads : {1, 2})
-        {
-#if defined(CGAL_LINKED_WITH_TBB)
-          tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-#endif
-          Surface_mesh parallel = input;
-          MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel, np);
-          std::size_t different = 0;
-          for(auto v : vertices(input))
-            different += parallel.point(v) == sequential.point(v) ? 0 : 1;
-          CHECK(different == 0);
-        }
-      }
+        CHECK(thread_differences(input, whole(params::guidance(guidance).crease_motion(motion)
+                                                .edge_is_constrained_map(sharp))) == 0);
     input.remove_property_map(sharp);
   }
   // a region: the first half of the faces
@@ -282,18 +272,9 @@ TEST_CASE(parallel_matches_sequential)
     for(const MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
     {
       const auto np = params::guidance(guidance);
-      Surface_mesh sequential = input, parallel = input;
-      MD::denoise_mesh<CGAL::Sequential_tag>(half, sequential, np);
-      {
-#if defined(CGAL_LINKED_WITH_TBB)
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-#endif
-        MD::denoise_mesh<CGAL::Parallel_if_available_tag>(half, parallel, np);
-      }
-      std::size_t different = 0;
-      for(auto v : vertices(input))
-        different += parallel.point(v) == sequential.point(v) ? 0 : 1;
-      CHECK(different == 0);
+      CHECK(thread_differences(input, [&](Surface_mesh& m, auto tag) {
+              MD::denoise_mesh<decltype(tag)>(half, m, np);
+            }) == 0);
     }
   }
   // the other public functions take the tag too

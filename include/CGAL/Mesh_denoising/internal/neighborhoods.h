@@ -209,6 +209,34 @@ inline bool share_a_vertex(const std::array<Index, 3>& t, const std::array<Index
           (u[1] == t[2]) | (u[2] == t[0]) | (u[2] == t[1]) | (u[2] == t[2])) != 0;
 }
 
+// Each row of the square pattern `rows` (rows in increasing order) merged with its column by
+// merge(row begin, row end, column begin, column end, output), a set union or intersection.
+template <typename Merge>
+Csr merged_with_columns(const Csr& rows, const Merge& merge)
+{
+  const std::size_t n = rows.rows();
+  Csr t; // the transpose, rows in increasing order
+  t.offsets.assign(n + 1, 0);
+  for(Index j : rows.items)
+    ++t.offsets[j + 1];
+  for(std::size_t i = 0; i < n; ++i)
+    t.offsets[i + 1] += t.offsets[i];
+  t.items.resize(rows.items.size());
+  std::vector<Index> at(t.offsets.begin(), t.offsets.end() - 1);
+  for(std::size_t i = 0; i < n; ++i)
+    for(Index k = rows.begin(i); k < rows.end(i); ++k)
+      t.items[at[rows.items[k]]++] = Index(i);
+  Csr u;
+  u.offsets.assign(n + 1, 0);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    merge(rows.items.begin() + rows.begin(i), rows.items.begin() + rows.end(i),
+          t.items.begin() + t.begin(i), t.items.begin() + t.end(i), std::back_inserter(u.items));
+    u.offsets[i + 1] = Index(u.items.size());
+  }
+  return u;
+}
+
 // The radius neighbourhood of Zhang et al. (2015): f_i and the faces reachable from f_i across
 // shared vertices through faces whose centroid lies within `radius` of c_i, in increasing face
 // index, from the centroids given. The search starts from the vertex neighbourhood `vertex_nb`
@@ -274,29 +302,9 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
   if(!symmetric)
     return n;
   // j in N(i) iff i in N(j): each row merged with its column
-  Csr t; // the transpose, rows in increasing order
-  t.offsets.assign(nf + 1, 0);
-  for(Index j : n.items)
-    ++t.offsets[j + 1];
-  for(std::size_t i = 0; i < nf; ++i)
-    t.offsets[i + 1] += t.offsets[i];
-  t.items.resize(n.items.size());
-  {
-    std::vector<Index> at(t.offsets.begin(), t.offsets.end() - 1);
-    for(std::size_t i = 0; i < nf; ++i)
-      for(Index k = n.begin(i); k < n.end(i); ++k)
-        t.items[at[n.items[k]]++] = Index(i);
-  }
-  Csr u;
-  u.offsets.assign(nf + 1, 0);
-  for(std::size_t i = 0; i < nf; ++i)
-  {
-    const auto a0 = n.items.begin() + n.begin(i), a1 = n.items.begin() + n.end(i);
-    const auto b0 = t.items.begin() + t.begin(i), b1 = t.items.begin() + t.end(i);
-    std::set_union(a0, a1, b0, b1, std::back_inserter(u.items));
-    u.offsets[i + 1] = Index(u.items.size());
-  }
-  return u;
+  return merged_with_columns(n, [](auto a0, auto a1, auto b0, auto b1, auto out) {
+    std::set_union(a0, a1, b0, b1, out);
+  });
 }
 
 // The faces that share an edge with each face (two vertices), picked from its vertex
@@ -453,28 +461,9 @@ inline Csr region_rows(const Flat_mesh& m, const Csr& rows)
 // increasing face index (for the global scheme's symmetric pattern).
 inline Csr mutual_neighbors(const Csr& rows)
 {
-  const std::size_t n = rows.rows();
-  Csr t; // the transpose, rows in increasing order
-  t.offsets.assign(n + 1, 0);
-  for(Index j : rows.items)
-    ++t.offsets[j + 1];
-  for(std::size_t i = 0; i < n; ++i)
-    t.offsets[i + 1] += t.offsets[i];
-  t.items.resize(rows.items.size());
-  std::vector<Index> at(t.offsets.begin(), t.offsets.end() - 1);
-  for(std::size_t i = 0; i < n; ++i)
-    for(Index k = rows.begin(i); k < rows.end(i); ++k)
-      t.items[at[rows.items[k]]++] = Index(i);
-  Csr u;
-  u.offsets.assign(n + 1, 0);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    std::set_intersection(rows.items.begin() + rows.begin(i), rows.items.begin() + rows.end(i),
-                          t.items.begin() + t.begin(i), t.items.begin() + t.end(i),
-                          std::back_inserter(u.items));
-    u.offsets[i + 1] = Index(u.items.size());
-  }
-  return u;
+  return merged_with_columns(rows, [](auto a0, auto a1, auto b0, auto b1, auto out) {
+    std::set_intersection(a0, a1, b0, b1, out);
+  });
 }
 
 // Means over the pairs of edge-adjacent faces of the input mesh.
