@@ -195,6 +195,15 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
       \cgalParamType{`bool`}
       \cgalParamDefault{`true`}
     \cgalParamNEnd
+    \cgalParamNBegin{edge_is_constrained_map}
+      \cgalParamDescription{the caller's creases, barriers of every neighbourhood: the
+                            neighbourhood of a face holds only the faces of its usual one (edge,
+                            vertex or radius; and the patches of the guidance) that can be
+                            reached from it without crossing a constrained edge. In the global
+                            scheme, the pairs in each other's neighbourhood.}
+      \cgalParamType{a model of `ReadablePropertyMap` from `edge_descriptor` to `bool`}
+      \cgalParamDefault{no constrained edge}
+    \cgalParamNEnd
     \cgalParamNBegin{face_area_map}
       \cgalParamDescription{the sampling weights \f$ S_j \f$}
       \cgalParamType{a model of `ReadablePropertyMap` from `face_descriptor` to a number}

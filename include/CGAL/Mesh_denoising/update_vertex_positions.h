@@ -71,6 +71,23 @@ namespace Mesh_denoising {
       \cgalParamType{`double`, in mesh units, positive and finite}
       \cgalParamDefault{no bound}
     \cgalParamNEnd
+    \cgalParamNBegin{edge_is_constrained_map}
+      \cgalParamDescription{the caller's creases. How their vertices move is `crease_motion`'s
+                            choice; either way the tangential step of the fold-over repair moves
+                            them along their crease line only, and not at all where a crease
+                            ends or three or more meet}
+      \cgalParamType{a model of `ReadablePropertyMap` from `edge_descriptor` to `bool`}
+      \cgalParamDefault{no constrained edge}
+    \cgalParamNEnd
+    \cgalParamNBegin{crease_motion}
+      \cgalParamDescription{`Crease_motion::fit`: the vertices of constrained edges take the
+                            normal term like the others. `Crease_motion::along`: a vertex on
+                            exactly two constrained edges moves only along the tangent of its
+                            crease line, and a vertex where a crease ends or three or more meet
+                            does not move (for creases whose positions are exact)}
+      \cgalParamType{`CGAL::Mesh_denoising::Crease_motion`}
+      \cgalParamDefault{`Crease_motion::fit`}
+    \cgalParamNEnd
     \cgalParamNBegin{vertex_is_constrained_map}
       \cgalParamDescription{vertices that must not move, in addition to the boundary vertices}
       \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to `bool`}
