@@ -36,7 +36,8 @@ struct Flat_mesh
 {
   std::vector<Vec3> points;
   std::vector<std::array<Index, 3>> faces;
-  std::vector<char> is_fixed;   // per vertex: on an open boundary, or constrained by the caller
+  std::vector<char> is_fixed;   // per vertex: on an open boundary, constrained by the caller,
+                                // or with a face outside the region (restrict_to_region)
   Csr vertex_faces;             // vertex -> incident faces, in increasing face index
   std::vector<Index> vertex_at; // source vertex index -> flat index
   std::vector<Index> face_at;   // source face index -> flat index

@@ -368,13 +368,14 @@ inline std::vector<std::array<Index, 3>> faces_across(const Flat_mesh& m, const 
 // cut at the caller's constrained edges: row i keeps the faces that can be reached from f_i
 // through faces of the row, each step across an edge that is not constrained. A row whose faces
 // (f_i too) have no constrained edge is kept as it is. Without constrained edges, `rows` is
-// returned unchanged. The search steps across the faces' edges (faces_across), in time linear
-// in the row.
-inline Csr cut_at_creases(const Flat_mesh& m, Csr rows, const Execution& exec = {})
+// returned unchanged. The search steps across the faces' edges (`across`, from faces_across),
+// in time linear in the row.
+inline Csr cut_at_creases(const Flat_mesh& m, Csr rows,
+                          const std::vector<std::array<Index, 3>>& across,
+                          const Execution& exec = {})
 {
   if(m.crease.empty())
     return rows;
-  const std::vector<std::array<Index, 3>> across = faces_across(m, exec);
   // scratch, copied for each run: per face, the last row that holds it and whether it is
   // reached (sized on first use, so that the copies are empty)
   std::vector<Index> member, queue;

@@ -318,30 +318,30 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
   const bool need_sums = !(s.sigma_c > 0) || (radius && !(s.neighborhood_radius > 0));
   Edge_sums sums;
   // the caller's constrained edges cut every neighbourhood (cut_at_creases); the global
-  // scheme's operator wants a symmetric pattern (mutual_neighbors)
+  // scheme's operator wants a symmetric pattern, so it keeps the mutual pairs of the cut rows
   const bool local = s.scheme == Scheme::local;
-  const bool cut = !p.mesh.crease.empty();
+  std::vector<std::array<Index, 3>> across; // faces_across, built once if needed
+  auto cut = [&](Csr rows) {
+    if(p.mesh.crease.empty())
+      return rows;
+    if(across.empty())
+      across = faces_across(p.mesh, exec);
+    return cut_at_creases(p.mesh, std::move(rows), across, exec);
+  };
+  auto barriers = [&](Csr rows) {
+    rows = cut(std::move(rows));
+    return local || p.mesh.crease.empty() ? rows : mutual_neighbors(rows);
+  };
   if(!radius)
-  {
-    f.neighbors = face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
-                                 need_sums ? &sums : nullptr, &f.centroids);
-    if(cut)
-    {
-      f.neighbors = cut_at_creases(p.mesh, std::move(f.neighbors), exec);
-      if(!local)
-        f.neighbors = mutual_neighbors(f.neighbors);
-    }
-  }
+    f.neighbors = barriers(face_neighbors(p.mesh, s.neighborhood == Face_neighborhood::vertex, exec,
+                                          need_sums ? &sums : nullptr, &f.centroids));
   // N_II: the patches of the patch guidance, and where the radius search starts
   Csr vertex_nb;
   if(patch || radius)
     vertex_nb = s.neighborhood == Face_neighborhood::vertex
                   ? f.neighbors
-                  : cut_at_creases(p.mesh,
-                                   face_neighbors(p.mesh, true, exec,
-                                                  radius && need_sums ? &sums : nullptr,
-                                                  &f.centroids),
-                                   exec);
+                  : cut(face_neighbors(p.mesh, true, exec, radius && need_sums ? &sums : nullptr,
+                                       &f.centroids));
   if(!p.mesh.in_region.empty() && (patch || radius)) // the patches stop at a region's border too
     vertex_nb = region_rows(p.mesh, vertex_nb);
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
@@ -356,13 +356,8 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
     p.radius = s.neighborhood_radius > 0 ? s.neighborhood_radius
                                          : guided_radius_factor * e.mean_centroid_distance;
     // the global scheme's operator wants a symmetric pattern without the face itself
-    f.neighbors = radius_neighbors(p.mesh, vertex_nb, f.centroids, p.radius, local, !local, exec);
-    if(cut)
-    {
-      f.neighbors = cut_at_creases(p.mesh, std::move(f.neighbors), exec);
-      if(!local)
-        f.neighbors = mutual_neighbors(f.neighbors);
-    }
+    f.neighbors =
+      barriers(radius_neighbors(p.mesh, vertex_nb, f.centroids, p.radius, local, !local, exec));
   }
   if(patch)
     p.patches = make_patches(p.mesh, std::move(vertex_nb), exec);
