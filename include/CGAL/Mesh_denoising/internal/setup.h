@@ -317,19 +317,22 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
   const bool patch = s.guide == Guide_kind::patch;
   const bool need_sums = !(s.sigma_c > 0) || (radius && !(s.neighborhood_radius > 0));
   Edge_sums sums;
-  // the caller's constrained edges cut every neighbourhood (cut_at_creases); the global
-  // scheme's operator wants a symmetric pattern, so it keeps the mutual pairs of the cut rows
+  // Every neighbourhood is cut at the caller's constrained edges (cut_at_creases) and stops at a
+  // region's border (region_rows); the global scheme's operator wants a symmetric pattern, so it
+  // keeps the mutual pairs of the cut rows.
   const bool local = s.scheme == Scheme::local;
   std::vector<std::array<Index, 3>> across; // faces_across, built once if needed
-  auto cut = [&](Csr rows) {
-    if(p.mesh.crease.empty())
-      return rows;
-    if(across.empty())
-      across = faces_across(p.mesh, exec);
-    return cut_at_creases(p.mesh, std::move(rows), across, exec);
+  auto restricted = [&](Csr rows) {
+    if(!p.mesh.crease.empty())
+    {
+      if(across.empty())
+        across = faces_across(p.mesh, exec);
+      rows = cut_at_creases(p.mesh, std::move(rows), across, exec);
+    }
+    return p.mesh.in_region.empty() ? rows : region_rows(p.mesh, rows);
   };
   auto barriers = [&](Csr rows) {
-    rows = cut(std::move(rows));
+    rows = restricted(std::move(rows));
     return local || p.mesh.crease.empty() ? rows : mutual_neighbors(rows);
   };
   if(!radius)
@@ -340,10 +343,8 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
   if(patch || radius)
     vertex_nb = s.neighborhood == Face_neighborhood::vertex
                   ? f.neighbors
-                  : cut(face_neighbors(p.mesh, true, exec, radius && need_sums ? &sums : nullptr,
-                                       &f.centroids));
-  if(!p.mesh.in_region.empty() && (patch || radius)) // the patches stop at a region's border too
-    vertex_nb = region_rows(p.mesh, vertex_nb);
+                  : restricted(face_neighbors(p.mesh, true, exec,
+                                              radius && need_sums ? &sums : nullptr, &f.centroids));
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
   if(!(s.sigma_s > 0) && p.noise_level < 0) // the plain filter's automatic width, from it
     p.noise_level = estimate_noise_level(p.mesh, exec);
@@ -361,8 +362,6 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
   }
   if(patch)
     p.patches = make_patches(p.mesh, std::move(vertex_nb), exec);
-  if(!p.mesh.in_region.empty())
-    f.neighbors = region_rows(p.mesh, f.neighbors);
 }
 
 template <typename TriangleMesh, typename NamedParameters>

@@ -271,7 +271,7 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   std::vector<Vec3> g, step;
   std::vector<Centroid_and_heights> ch; // with the tangential term
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
-  // of the iteration (zero for a vertex on no crease line), which its steps are projected on
+  // of each iteration that projects on it (zero for a vertex on no crease line)
   std::vector<Vec3> tangent;
   if(creases)
     resize_large(tangent, nv);
@@ -322,7 +322,7 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   for(unsigned it = 0; it < u.iterations; ++it)
   {
     const bool tangential_now = tangential && (it % 2 == 1 || u.iterations == 1);
-    if(creases)
+    if(slide || (creases && tangential_now)) // the iterations that project on the tangents
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
         for(std::size_t v = begin; v < end; ++v)
           if(m.crease_line[v][0] != no_vertex)
