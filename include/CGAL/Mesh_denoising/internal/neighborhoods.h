@@ -155,13 +155,26 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
 // A Csr of `rows` rows, row r holding what append(r, out) appends to `out`: fixed pieces of rows,
 // each written into a buffer of its own, then copied behind one another, so that the arrays are
 // the same whatever the number of threads. Each run of pieces calls a copy of `append`, which
-// may keep scratch space of its own.
-template <typename Append>
-Csr rows_by_pieces(std::size_t rows, const Execution& exec, const Append& append)
+// may keep scratch space of its own. room(r) is about how many items row r may take: the
+// buffers are reserved for that on the calling thread, so that the threads, which would
+// otherwise grow them from glibc's per-thread arenas, seldom allocate. What a thread frees in
+// its own arena stays there, out of reach of the calling thread's later arrays: growing the
+// buffers on the threads raised the two-thread peak by about 40 bytes per face over one thread
+// (guided defaults, nefertiti-100k; MALLOC_ARENA_MAX=1 removed the difference).
+template <typename Room, typename Append>
+Csr rows_by_pieces(std::size_t rows, const Execution& exec, const Room& room, const Append& append)
 {
   constexpr std::size_t piece = 4096;
   const std::size_t pieces = (rows + piece - 1) / piece;
   std::vector<std::vector<Index>> written(pieces);
+  std::vector<std::size_t> reserved(pieces, 0);
+  for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
+    for(std::size_t b = first_piece; b < last_piece; ++b)
+      for(std::size_t r = b * piece; r < std::min(rows, (b + 1) * piece); ++r)
+        reserved[b] += room(r);
+  }, 1);
+  for(std::size_t b = 0; b < pieces; ++b)
+    written[b].reserve(reserved[b]);
   Csr n;
   resize_large(n.offsets, rows + 1, Index(0));
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
@@ -254,7 +267,10 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
   // scratch, copied for each run: the row (a few dozen items), and per face and per vertex the
   // last row that met it (sized on first use, so that the copies are empty)
   std::vector<Index> row, face_seen, vertex_seen;
-  Csr n = rows_by_pieces(nf, exec, [&m, &vertex_nb, &centroids, r2, include_self, row, face_seen,
+  // room: twice the vertex neighbourhood (the rows at the default radius hold 0.9-1.4 times as
+  // many faces in all, on the public pairs and nefertiti-100k)
+  const auto room = [&](std::size_t i) { return 2 * std::size_t(vertex_nb.end(i) - vertex_nb.begin(i) + 1); };
+  Csr n = rows_by_pieces(nf, exec, room, [&m, &vertex_nb, &centroids, r2, include_self, row, face_seen,
                                     vertex_seen](std::size_t i, std::vector<Index>& out) mutable {
     constexpr Index none = ~Index(0);
     if(face_seen.empty())
@@ -311,7 +327,8 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
 // neighbourhood `vertex_nb` (face_neighbors with N_II), in increasing face index.
 inline Csr edge_neighbors_from(const Flat_mesh& m, const Csr& vertex_nb, const Execution& exec = {})
 {
-  return rows_by_pieces(m.number_of_faces(), exec, [&](std::size_t a, std::vector<Index>& out) {
+  const auto room = [&](std::size_t a) { return std::size_t(vertex_nb.end(a) - vertex_nb.begin(a)); };
+  return rows_by_pieces(m.number_of_faces(), exec, room, [&](std::size_t a, std::vector<Index>& out) {
     const auto face = [&](Index k) { return vertex_nb.items[k]; };
     append_where(out, vertex_nb.begin(a), vertex_nb.end(a), face, [&](Index k) {
       int shared = 0;
@@ -380,7 +397,8 @@ inline Csr cut_at_creases(const Flat_mesh& m, Csr rows,
   // reached (sized on first use, so that the copies are empty)
   std::vector<Index> member, queue;
   std::vector<char> reached;
-  return rows_by_pieces(rows.rows(), exec, [&m, &rows, &across, member, reached,
+  const auto room = [&](std::size_t i) { return std::size_t(rows.end(i) - rows.begin(i)); };
+  return rows_by_pieces(rows.rows(), exec, room, [&m, &rows, &across, member, reached,
                                             queue](std::size_t i, std::vector<Index>& out) mutable {
     const Index b = rows.begin(i), e = rows.end(i);
     bool near = m.crease[i] != 0;
