@@ -47,7 +47,7 @@ inline Patches make_patches(const Flat_mesh& m, Csr vertex_neighbors, const Exec
   const auto room = [&](std::size_t k) {
     return 3 * std::size_t(p.members.end(k) - p.members.begin(k) + 2);
   };
-  p.interior = rows_by_pieces(p.members.rows(), exec, room, [&](std::size_t k, std::vector<Index>& out) {
+  p.interior = rows_by_pieces(p.members.rows(), exec, room, [&](std::size_t k, Row_writer& out) {
     // the edges from a member to a later member; a face is a member if it shares a vertex with
     // f_k (f_k too)
     const std::array<Index, 3>& t = m.faces[k];

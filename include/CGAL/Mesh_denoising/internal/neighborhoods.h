@@ -152,29 +152,84 @@ inline Csr face_neighbors(const Flat_mesh& m, bool vertex_neighborhood,
   return n;
 }
 
-// A Csr of `rows` rows, row r holding what append(r, out) appends to `out`: fixed pieces of rows,
-// each written into a buffer of its own, then copied behind one another, so that the arrays are
-// the same whatever the number of threads. Each run of pieces calls a copy of `append`, which
-// may keep scratch space of its own. room(r) is about how many items row r may take: the
-// buffers are reserved for that on the calling thread, so that the threads, which would
-// otherwise grow them from glibc's per-thread arenas, seldom allocate. What a thread frees in
-// its own arena stays there, out of reach of the calling thread's later arrays: growing the
-// buffers on the threads raised the two-thread peak by about 40 bytes per face over one thread
-// (guided defaults, nefertiti-100k; MALLOC_ARENA_MAX=1 removed the difference).
+// Where one piece of rows_by_pieces writes its rows: a window of a buffer that the calling thread
+// allocates for all pieces, as long as a bound on the piece's rows; past it (which the bound
+// makes rare) a vector of its own. The threads thus allocate nothing in the common case: what a
+// thread of glibc's malloc frees stays in that thread's arena, out of reach of the calling
+// thread's later arrays, and growing a vector per piece on the threads raised the two-thread
+// peak by about 40 bytes per face over one thread (guided defaults, nefertiti-100k; it went away
+// with MALLOC_ARENA_MAX=1).
+class Row_writer
+{
+public:
+  Row_writer(Index* window, std::size_t capacity) : m_window(window), m_capacity(capacity) {}
+
+  std::size_t size() const { return m_size; }
+  Index* data() { return m_spilled ? m_spill.data() : m_window; }
+  Index& operator[](std::size_t k) { return data()[k]; }
+  // the items past the old size are left as they are, to be written
+  void resize(std::size_t n)
+  {
+    if(n > m_capacity || m_spilled)
+      spill(n);
+    m_size = n;
+  }
+  void push_back(Index v)
+  {
+    resize(m_size + 1);
+    data()[m_size - 1] = v;
+  }
+  template <typename Iterator>
+  void append(Iterator first, Iterator last)
+  {
+    const std::size_t at = m_size;
+    resize(m_size + std::size_t(std::distance(first, last)));
+    std::copy(first, last, data() + at);
+  }
+  void release() { std::vector<Index>().swap(m_spill); }
+
+private:
+  void spill(std::size_t n)
+  {
+    if(!m_spilled)
+    {
+      m_spill.assign(m_window, m_window + m_size);
+      m_spilled = true;
+    }
+    if(m_spill.size() < n)
+      m_spill.resize(std::max(n, 2 * m_spill.size()));
+  }
+
+  Index* m_window;
+  std::size_t m_capacity;
+  std::size_t m_size = 0;
+  bool m_spilled = false;
+  std::vector<Index> m_spill;
+};
+
+// A Csr of `rows` rows, row r holding what append(r, out) appends to `out` (a Row_writer): fixed
+// pieces of rows, each written into a window of one buffer, then copied behind one another, so
+// that the arrays are the same whatever the number of threads. room(r) bounds how many items row
+// r may take (more only costs a copy); pages of the buffer that no row reaches are never touched.
+// Each run of pieces calls a copy of `append`, which may keep scratch space of its own.
 template <typename Room, typename Append>
 Csr rows_by_pieces(std::size_t rows, const Execution& exec, const Room& room, const Append& append)
 {
   constexpr std::size_t piece = 4096;
   const std::size_t pieces = (rows + piece - 1) / piece;
-  std::vector<std::vector<Index>> written(pieces);
-  std::vector<std::size_t> reserved(pieces, 0);
+  std::vector<std::size_t> bound(pieces + 1, 0);
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
     for(std::size_t b = first_piece; b < last_piece; ++b)
       for(std::size_t r = b * piece; r < std::min(rows, (b + 1) * piece); ++r)
-        reserved[b] += room(r);
+        bound[b + 1] += room(r);
   }, 1);
   for(std::size_t b = 0; b < pieces; ++b)
-    written[b].reserve(reserved[b]);
+    bound[b + 1] += bound[b];
+  Scratch<Index> buffer(bound[pieces]);
+  std::vector<Row_writer> written;
+  written.reserve(pieces);
+  for(std::size_t b = 0; b < pieces; ++b)
+    written.emplace_back(buffer.data() + bound[b], bound[b + 1] - bound[b]);
   Csr n;
   resize_large(n.offsets, rows + 1, Index(0));
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
@@ -193,8 +248,9 @@ Csr rows_by_pieces(std::size_t rows, const Execution& exec, const Room& room, co
   for_blocks(exec, pieces, [&](std::size_t first_piece, std::size_t last_piece) {
     for(std::size_t b = first_piece; b < last_piece; ++b)
     {
-      std::copy(written[b].begin(), written[b].end(), n.items.begin() + n.offsets[b * piece]);
-      std::vector<Index>().swap(written[b]);
+      std::copy(written[b].data(), written[b].data() + written[b].size(),
+                n.items.begin() + n.offsets[b * piece]);
+      written[b].release();
     }
   }, 1);
   return n;
@@ -202,8 +258,8 @@ Csr rows_by_pieces(std::size_t rows, const Execution& exec, const Room& room, co
 
 // Appends item(k) to `out` for the k in [b, e) where keep(k) holds, without branches: each item
 // is written, then kept or not by how far the end moves (for tests that are as good as random).
-template <typename Item, typename Keep>
-void append_where(std::vector<Index>& out, Index b, Index e, const Item& item, const Keep& keep)
+template <typename Out, typename Item, typename Keep>
+void append_where(Out& out, Index b, Index e, const Item& item, const Keep& keep)
 {
   std::size_t size = out.size();
   out.resize(size + (e - b));
@@ -271,7 +327,7 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
   // many faces in all, on the public pairs and nefertiti-100k)
   const auto room = [&](std::size_t i) { return 2 * std::size_t(vertex_nb.end(i) - vertex_nb.begin(i) + 1); };
   Csr n = rows_by_pieces(nf, exec, room, [&m, &vertex_nb, &centroids, r2, include_self, row, face_seen,
-                                    vertex_seen](std::size_t i, std::vector<Index>& out) mutable {
+                                    vertex_seen](std::size_t i, Row_writer& out) mutable {
     constexpr Index none = ~Index(0);
     if(face_seen.empty())
     {
@@ -313,7 +369,7 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
     if(include_self)
       row.push_back(me);
     std::sort(row.begin() + 1, row.end());
-    out.insert(out.end(), row.begin() + 1, row.end());
+    out.append(row.begin() + 1, row.end());
   });
   if(!symmetric)
     return n;
@@ -328,7 +384,7 @@ inline Csr radius_neighbors(const Flat_mesh& m, const Csr& vertex_nb,
 inline Csr edge_neighbors_from(const Flat_mesh& m, const Csr& vertex_nb, const Execution& exec = {})
 {
   const auto room = [&](std::size_t a) { return std::size_t(vertex_nb.end(a) - vertex_nb.begin(a)); };
-  return rows_by_pieces(m.number_of_faces(), exec, room, [&](std::size_t a, std::vector<Index>& out) {
+  return rows_by_pieces(m.number_of_faces(), exec, room, [&](std::size_t a, Row_writer& out) {
     const auto face = [&](Index k) { return vertex_nb.items[k]; };
     append_where(out, vertex_nb.begin(a), vertex_nb.end(a), face, [&](Index k) {
       int shared = 0;
@@ -399,14 +455,14 @@ inline Csr cut_at_creases(const Flat_mesh& m, Csr rows,
   std::vector<char> reached;
   const auto room = [&](std::size_t i) { return std::size_t(rows.end(i) - rows.begin(i)); };
   return rows_by_pieces(rows.rows(), exec, room, [&m, &rows, &across, member, reached,
-                                            queue](std::size_t i, std::vector<Index>& out) mutable {
+                                            queue](std::size_t i, Row_writer& out) mutable {
     const Index b = rows.begin(i), e = rows.end(i);
     bool near = m.crease[i] != 0;
     for(Index k = b; k < e && !near; ++k)
       near = m.crease[rows.items[k]] != 0;
     if(!near)
     {
-      out.insert(out.end(), rows.items.begin() + b, rows.items.begin() + e);
+      out.append(rows.items.begin() + b, rows.items.begin() + e);
       return;
     }
     if(member.empty())

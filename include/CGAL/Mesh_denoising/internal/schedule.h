@@ -43,6 +43,15 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
   const Vec3 origin = bounding_box_center(x);
   if(local && !s.recompute_weights)
     fixed = local_weights(field, p.sigma_s, p.sigma_c, false, guide, exec);
+  // The fused rounds measure the moved mesh themselves: the input's centroids are not read again,
+  // nor its normals but for a region's outside. They go before the rounds' arrays come (some
+  // 50 bytes per face off the peak).
+  if(fused)
+  {
+    std::vector<Vec3>().swap(field.centroids);
+    if(p.mesh.in_region.empty())
+      std::vector<Vec3>().swap(field.normals);
+  }
   const double normal_share = local ? 0.5 : 0.0, round_share = progress.scale / double(rounds);
   for(unsigned r = 0; r < rounds; ++r)
   {
