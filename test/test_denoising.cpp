@@ -1020,6 +1020,21 @@ TEST_CASE(fold_over_is_unfolded)
   grid.point(pushed) = Point(6.6, 5.3, 0); // past its neighbour at (6, 5)
   const std::size_t folded = MD::count_folded_faces(grid);
   CHECK(folded > 0);
+  // folded_face_map marks those faces, all of them around the pushed vertex
+  auto marked = grid.add_property_map<Mesh::Face_index, bool>("f:folded", false).first;
+  CHECK(MD::count_folded_faces(grid, params::folded_face_map(marked)) == folded);
+  std::size_t marked_count = 0, marked_elsewhere = 0;
+  for(auto f : faces(grid))
+    if(marked[f])
+    {
+      ++marked_count;
+      bool around = false;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, grid), grid))
+        around = around || v == pushed;
+      marked_elsewhere += around ? 0 : 1;
+    }
+  CHECK(marked_count == folded && marked_elsewhere == 0);
+  grid.remove_property_map(marked);
   auto up = grid.add_property_map<Mesh::Face_index, Vector>("f:up", Vector(0, 0, 1)).first;
 
   Mesh kept = grid, repaired = grid;

@@ -28,7 +28,22 @@ namespace Mesh_denoising {
   vectors cancel or that has none, is not counted.
 
   \tparam TriangleMesh a model of `FaceListGraph`
-  \param np optional named parameters: `vertex_point_map`, as in `denoise_mesh()`
+  \param tm the triangle mesh
+  \param np optional named parameters, among those below:
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{the positions of the vertices, as in `denoise_mesh()`}
+      \cgalParamType{a model of `ReadablePropertyMap` from `vertex_descriptor` to a point type}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{folded_face_map}
+      \cgalParamDescription{if given, receives for every face whether it is folded, to show
+                            or to select them}
+      \cgalParamType{a model of `WritablePropertyMap` from `face_descriptor` to `bool`}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
 */
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
@@ -37,6 +52,7 @@ std::size_t count_folded_faces(const TriangleMesh& tm,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   if(!CGAL::is_triangle_mesh(tm))
     throw std::invalid_argument("Mesh_denoising: count_folded_faces needs a triangle mesh");
@@ -70,8 +86,10 @@ std::size_t count_folded_faces(const TriangleMesh& tm,
       for(int k = 0; k < 3; ++k)
         s[k] += b[k];
     }
-    if(a[0] * s[0] + a[1] * s[1] + a[2] * s[2] < 0)
-      ++folded;
+    const bool is_folded = a[0] * s[0] + a[1] * s[1] + a[2] * s[2] < 0;
+    folded += is_folded ? 1 : 0;
+    if constexpr(!is_default_parameter<NamedParameters, internal_np::folded_face_t>::value)
+      put(get_parameter(np, internal_np::folded_face), f, is_folded);
   }
   return folded;
 }

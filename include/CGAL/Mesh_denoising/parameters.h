@@ -78,7 +78,8 @@ namespace internal_np {
   X(repair_fold_overs_t, repair_fold_overs, repair_fold_overs)                 \
   X(strength_t, strength, strength)                                            \
   X(maximum_displacement_t, maximum_displacement, maximum_displacement)       \
-  X(crease_motion_t, crease_motion, crease_motion)
+  X(crease_motion_t, crease_motion, crease_motion)                             \
+  X(folded_face_t, folded_face, folded_face_map)
 
 #define CGAL_MESH_DENOISING_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_DECLARE_TAG)
@@ -94,6 +95,7 @@ CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_DECLARE_TAG)
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
+  /// \cond SKIP_IN_MANUAL
   using Cgal_parameters = CGAL::Named_function_parameters<T, Tag, Base>;
   using self = Named_parameters<T, Tag, Base>;
 
@@ -119,17 +121,20 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   }
   CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_MEMBER)
 #undef CGAL_MESH_DENOISING_MEMBER
+  /// \endcond
 };
 
 /// Free functions that start a parameter chain: `CGAL::Mesh_denoising::parameters::sigma_s(0.3)`.
 /// Every CGAL parameter is available here as well.
 namespace parameters {
 
+/// The type of the empty pack, `default_values()`.
 using Default_named_parameters = Named_parameters<bool, CGAL::internal_np::all_default_t>;
 
 /// The empty pack.
 inline Default_named_parameters default_values() { return Default_named_parameters(); }
 
+/// \cond SKIP_IN_MANUAL
 #define CGAL_add_named_parameter(X, Y, Z)                                      \
   template <typename K>                                                        \
   Named_parameters<K, CGAL::internal_np::X> Z(const K& k)                      \
@@ -147,6 +152,7 @@ inline Default_named_parameters default_values() { return Default_named_paramete
   }
 CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_FREE_FUNCTION)
 #undef CGAL_MESH_DENOISING_FREE_FUNCTION
+/// \endcond
 
 } // namespace parameters
 } // namespace Mesh_denoising
