@@ -121,6 +121,28 @@ if(TARGET bilateral_denoise)
                STDOUT "repaired   1 vertices at the position.*repaired   1 faces with fewer than 3.*repaired   2 triangles on the vertices of another.*repaired   [0-9]+ vertex copies.*repaired   2 triangles were reversed.*repaired   1 vertices belong to no face.*repaired   7 polygons.*triangulated")
   add_cli_test(unsupported_format 1 ARGS ${noisy} ${cli_dir}/out.xyz STDERR "unsupported output format")
   add_cli_test(unwritable_output 1 ARGS ${noisy} ${cli_dir}/no/such/dir/out.off STDERR "cannot write")
+  add_cli_test(unwritable_folder 1 ARGS ${noisy} ${cli_dir}/no_such_folder/out.off
+               STDOUT "^$" STDERR "^bilateral_denoise: cannot write [^:]*no_such_folder/out.off: no folder ")
+  add_cli_test(mark_folded 0 ARGS ${noisy} ${cli_dir}/marked.ply --mark-folded OUTPUT ${cli_dir}/marked.ply
+               EXPECT_OUTPUT ON STDOUT "folded +105 faces in the input, [0-9]+ in the output \\(red in the output\\)")
+  add_cli_test(bad_mark_folded 2 ARGS ${noisy} ${cli_dir}/x.obj --mark-folded STDERR "--mark-folded needs an .off or .ply output")
+  add_cli_test(quiet 0 ARGS ${noisy} ${cli_dir}/quiet.off --quiet OUTPUT ${cli_dir}/quiet.off EXPECT_OUTPUT ON
+               STDOUT "^$" STDERR "^$")
+  add_cli_test(verbose 0 ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/awkward.off ${cli_dir}/verbose.off -v
+               OUTPUT ${cli_dir}/verbose.off EXPECT_OUTPUT ON
+               STDOUT "repaired   1 vertices at the position.*repair     vertex [0-9]+ merged with vertex [0-9]+, at the same position.*repair     face [0-9]+ dropped: fewer than 3 distinct vertices.*repair     face [0-9]+, a polygon of [0-9]+ vertices, triangulated.*repair     face [0-9]+ dropped: a triangle on the vertices of face [0-9]+.*repair     vertex [0-9]+ belongs to no face.*repair     face [0-9]+ reversed")
+  # stderr is not a terminal here: no progress, whatever the delay
+  add_cli_test(no_progress_without_terminal 0 ARGS ${noisy} ${cli_dir}/no_progress.off OUTPUT ${cli_dir}/no_progress.off
+               EXPECT_OUTPUT ON STDERR "^$")
+  set_tests_properties(cli.no_progress_without_terminal PROPERTIES ENVIRONMENT BILATERAL_DENOISE_PROGRESS_DELAY=0)
+  find_program(MESH_DENOISING_SCRIPT script)
+  if(MESH_DENOISING_SCRIPT)
+    add_test(NAME cli.progress_on_terminal
+             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:bilateral_denoise> "-DARGS=${noisy}|${cli_dir}/tty.off"
+                     -DWORK=${cli_dir} "-DEXPECT_TTY=reading.*denoising [0-9]+%.*denoising 100%.*writing"
+                     "-DEXPECT_STDOUT=folded +105 faces in the input"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_tty.cmake)
+  endif()
   add_cli_test(same_path 1 ARGS ${cli_dir}/same.off ${cli_dir}/same.off
                PREPARE "${noisy}|${cli_dir}/same.off" UNCHANGED ${cli_dir}/same.off STDERR "same file")
 endif()

@@ -19,7 +19,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -63,6 +66,10 @@ struct Options
   std::optional<double> crease_angle;
   MD::Crease_motion crease_motion = MD::Crease_motion::fit;
   long threads = 0; // 0: all the machine's
+  // what the tool prints on stdout: nothing (errors only), the report, or the report with each
+  // repair of the input on a line of its own
+  enum class Report { quiet, normal, verbose } report = Report::normal;
+  bool mark_folded = false; // --mark-folded: face colours in the output, folded faces red
 };
 
 void print_help(std::ostream& os)
@@ -124,11 +131,19 @@ void print_help(std::ostream& os)
         "  --crease-motion fit|along how the crease vertices move: fit the filtered normals like\n"
         "                            the others, or only along their crease lines [fit]\n"
         "  --threads N               threads to use, >= 1 [all; the result is the same for any N]\n"
+        "  --mark-folded             colour the output's faces (OFF and PLY): folded ones red,\n"
+        "                            the others grey\n"
+        "  -q, --quiet               print errors only\n"
+        "  -v, --verbose             also print each repair of the input, one line each\n"
         "  -h, --help                show this help\n"
         "\nThe tool reports the folded faces of the input and of the output: a face is folded\n"
         "when its normal points away from the area-weighted mean normal of its edge neighbours.\n"
+        "\nWhen stderr is a terminal and the run lasts more than half a second, the stage and\n"
+        "its progress are shown there on one line, updated in place (the environment variable\n"
+        "BILATERAL_DENOISE_PROGRESS_DELAY sets the delay, in seconds); nothing otherwise.\n"
         "\nExit status: 0 success, 1 bad input or failed run, 2 usage error.\n"
-        "The output is written to a temporary file and renamed, so a failed run writes nothing.\n";
+        "Whether the output can be created is checked before the input is read. The output is\n"
+        "written to a temporary file and renamed, so a failed run writes nothing.\n";
 }
 
 struct Usage_error : std::runtime_error
@@ -270,6 +285,9 @@ std::optional<Options> parse(int argc, char** argv)
       if(!(*o.max_displacement > 0) || !std::isfinite(*o.max_displacement))
         throw Usage_error("--max-displacement must be positive and finite (got " + v + ")");
     }
+    else if(a == "--mark-folded") o.mark_folded = true;
+    else if(a == "-q" || a == "--quiet") o.report = Options::Report::quiet;
+    else if(a == "-v" || a == "--verbose") o.report = Options::Report::verbose;
     else if(a == "--threads")
     {
       o.threads = parse_long(a, value());
@@ -286,6 +304,12 @@ std::optional<Options> parse(int argc, char** argv)
                       " file name(s)");
   o.input = positional[0];
   o.output = positional[1];
+  if(o.mark_folded)
+  {
+    const auto f = mesh_denoising_cli::format_of(o.output);
+    if(f && *f != mesh_denoising_cli::Format::off && *f != mesh_denoising_cli::Format::ply)
+      throw Usage_error("--mark-folded needs an .off or .ply output, which can hold face colours");
+  }
   try
   {
     const Resolved r = resolve(o);
@@ -313,6 +337,136 @@ double seconds_since(Clock::time_point t)
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// The stage and its progress on one line of stderr, redrawn in place, when stderr is a terminal
+// and the run has lasted more than `delay` seconds; nothing otherwise.
+class Progress_line
+{
+public:
+  Progress_line(bool on, double delay) : m_on(on), m_delay(delay), m_start(Clock::now()) {}
+  ~Progress_line() { clear(); }
+
+  void stage(const char* name)
+  {
+    m_stage = name;
+    draw(-1);
+  }
+  // fraction in [0, 1] of the current stage; true: go on
+  bool operator()(double fraction)
+  {
+    draw(fraction);
+    return true;
+  }
+  void clear()
+  {
+    if(m_drawn)
+      std::cerr << "\r\033[K" << std::flush;
+    m_drawn = false;
+  }
+
+private:
+  void draw(double fraction)
+  {
+    if(!m_on || seconds_since(m_start) < m_delay)
+      return;
+    const int percent = fraction < 0 ? -1 : int(std::min(1.0, fraction) * 100);
+    if(m_drawn && percent == m_percent && m_stage == m_drawn_stage)
+      return;
+    std::cerr << "\r\033[K" << m_stage;
+    if(percent >= 0)
+      std::cerr << " " << percent << "%";
+    std::cerr << std::flush;
+    m_drawn = true;
+    m_percent = percent;
+    m_drawn_stage = m_stage;
+  }
+
+  bool m_on;
+  double m_delay;
+  Clock::time_point m_start;
+  const char* m_stage = "";
+  const char* m_drawn_stage = nullptr;
+  int m_percent = -2;
+  bool m_drawn = false;
+};
+
+double progress_delay()
+{
+  const char* v = std::getenv("BILATERAL_DENOISE_PROGRESS_DELAY");
+  if(v == nullptr || *v == '\0')
+    return 0.5;
+  char* end = nullptr;
+  const double d = std::strtod(v, &end);
+  return *end == '\0' && d >= 0 ? d : 0.5;
+}
+
+// The temporary file next to the output that the run writes into, created before any work so that
+// an output that cannot be written is reported at once; removed unless committed by a rename.
+class Output_file
+{
+public:
+  explicit Output_file(const fs::path& out) : m_out(out)
+  {
+    std::error_code ec;
+    if(fs::is_directory(out, ec))
+      throw std::invalid_argument("cannot write " + out.string() + ": it is a directory");
+    if(fs::exists(out, ec) && ::access(out.c_str(), W_OK) != 0)
+      throw std::invalid_argument("cannot write " + out.string() + ": " + std::strerror(errno));
+    const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+    m_tmp = dir / ("." + out.stem().string() + ".tmp" + std::to_string(::getpid()) +
+                   out.extension().string());
+    m_stream.open(m_tmp, std::ios::binary | std::ios::trunc);
+    if(!m_stream)
+    {
+      const std::string why = std::strerror(errno);
+      throw std::invalid_argument("cannot write " + out.string() + ": " +
+                                  (fs::is_directory(dir, ec) ? why : "no folder " + dir.string()));
+    }
+  }
+  ~Output_file()
+  {
+    if(!m_committed)
+    {
+      m_stream.close();
+      std::error_code ec;
+      fs::remove(m_tmp, ec);
+    }
+  }
+  std::ofstream& stream() { return m_stream; }
+  // closes the stream and renames the file onto the output
+  void commit()
+  {
+    m_stream.close();
+    if(m_stream.fail())
+      throw std::runtime_error("cannot write " + m_out.string());
+    std::error_code ec;
+    fs::rename(m_tmp, m_out, ec);
+    if(ec)
+      throw std::runtime_error("cannot write " + m_out.string() + ": " + ec.message());
+    m_committed = true;
+  }
+
+private:
+  fs::path m_out, m_tmp;
+  std::ofstream m_stream;
+  bool m_committed = false;
+};
+
+// Writes `mesh` in `format` to `os`, as CGAL::IO::write_polygon_mesh does to a file: PLY and STL
+// binary, 17 digits in the text formats.
+bool write_mesh(std::ostream& os, mesh_denoising_cli::Format format, const Mesh& mesh)
+{
+  using F = mesh_denoising_cli::Format;
+  const auto np = CGAL::parameters::stream_precision(17);
+  switch(format)
+  {
+  case F::off: CGAL::IO::set_mode(os, CGAL::IO::ASCII); return CGAL::IO::write_OFF(os, mesh, np);
+  case F::obj: CGAL::IO::set_mode(os, CGAL::IO::ASCII); return CGAL::IO::write_OBJ(os, mesh, np);
+  case F::ply: CGAL::IO::set_mode(os, CGAL::IO::BINARY); return CGAL::IO::write_PLY(os, mesh, np);
+  case F::stl: CGAL::IO::set_mode(os, CGAL::IO::BINARY); return CGAL::IO::write_STL(os, mesh, np);
+  }
+  return false;
+}
+
 int run(Options o)
 {
 #if defined(CGAL_LINKED_WITH_TBB)
@@ -321,7 +475,8 @@ int run(Options o)
     limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
 #else
   if(o.threads > 1)
-    std::cout << "note       built without TBB: --threads " << o.threads << " runs on one thread\n";
+    if(o.report != Options::Report::quiet)
+      std::cout << "note       built without TBB: --threads " << o.threads << " runs on one thread\n";
 #endif
   const fs::path in(o.input), out(o.output);
   if(!supported_extension(in))
@@ -335,6 +490,13 @@ int run(Options o)
     throw std::invalid_argument("cannot open " + o.input + ": no such file");
   if(fs::exists(out, ec) && fs::equivalent(in, out, ec))
     throw std::invalid_argument("OUTPUT is the same file as INPUT; choose another path");
+  Output_file output(out);
+  // the report: on stdout, or nowhere with --quiet
+  std::ostream quiet(nullptr);
+  std::ostream& report_out = o.report == Options::Report::quiet ? quiet : std::cout;
+  Progress_line progress(::isatty(STDERR_FILENO) == 1, progress_delay());
+  const std::function<bool(double)> to_progress = [&](double f) { return progress(f); };
+  progress.stage("reading");
 
   auto t = Clock::now();
   Mesh mesh;
@@ -344,16 +506,28 @@ int run(Options o)
   const mesh_denoising_cli::Read_report report =
     mesh_denoising_cli::read_triangle_mesh(file, *mesh_denoising_cli::format_of(o.input), o.input, mesh);
   const double t_read = seconds_since(t);
-  std::cout << "input      " << o.input << ": " << report.points << " vertices, " << report.polygons
+  progress.clear();
+  report_out << "input      " << o.input << ": " << report.points << " vertices, " << report.polygons
             << " faces (" << std::fixed << std::setprecision(3) << t_read << " s)\n";
   const std::vector<std::string> notes = report.notes();
   for(const std::string& note : notes)
-    std::cout << "repaired   " << note << "\n";
+    report_out << "repaired   " << note << "\n";
+  if(o.report == Options::Report::verbose) // a line repeated (a polygon's triangles) once, counted
+    for(std::size_t k = 0, next = 0; k < report.details.size(); k = next)
+    {
+      while(next < report.details.size() && report.details[next] == report.details[k])
+        ++next;
+      report_out << "repair     " << report.details[k];
+      if(next - k > 1)
+        report_out << " (" << next - k << " times)";
+      report_out << "\n";
+    }
   if(!notes.empty())
-    std::cout << "mesh       " << num_vertices(mesh) << " vertices, " << num_faces(mesh)
+    report_out << "mesh       " << num_vertices(mesh) << " vertices, " << num_faces(mesh)
               << " triangles\n";
 
   t = Clock::now();
+  progress.stage("automatic parameters");
   // what the library chooses for this mesh, the method first; each option given replaces its value
   const bool guidance_automatic = o.guidance == MD::Guidance::automatic;
   const MD::Automatic_parameters automatic = MD::automatic_parameters<Concurrency>(
@@ -372,8 +546,9 @@ int run(Options o)
   const double radius_used =
     o.radius ? *o.radius : MD::internal::guided_radius_factor * automatic.sigma_c;
   const double t_sigma = seconds_since(t);
+  progress.clear();
   const bool local = o.scheme == MD::Scheme::local;
-  std::cout << std::defaultfloat << std::setprecision(6)
+  report_out << std::defaultfloat << std::setprecision(6)
             << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)")
             << (guided ? ", guided by patches" : "") << "\n"
             << "noise      level " << automatic.noise_level << " mean edge lengths (estimated)\n"
@@ -383,43 +558,45 @@ int run(Options o)
             << " sigma_c=" << sigma_c << (o.sigma_c ? "" : " (automatic)")
             << " neighborhood=" << name_of(r.neighborhood);
   if(radius)
-    std::cout << " radius=" << radius_used << (o.radius ? "" : " (automatic)");
+    report_out << " radius=" << radius_used << (o.radius ? "" : " (automatic)");
   if(local)
-    std::cout << " normal_iterations=" << r.normal_iterations
+    report_out << " normal_iterations=" << r.normal_iterations
               << (o.normal_iterations ? "" : " (automatic)")
               << " recompute_weights=" << (o.recompute_weights ? "yes" : "no");
   else
-    std::cout << " lambda=" << *o.lambda << (lambda_given ? "" : " (automatic)");
-  std::cout << " interleave=" << (r.interleave ? "yes" : "no")
+    report_out << " lambda=" << *o.lambda << (lambda_given ? "" : " (automatic)");
+  report_out << " interleave=" << (r.interleave ? "yes" : "no")
             << " vertex_iterations=" << r.vertex_iterations
             << " repair_fold_overs=" << (o.repair_fold_overs ? "yes" : "no");
   if(o.strength != 1)
-    std::cout << " strength=" << o.strength;
+    report_out << " strength=" << o.strength;
   double max_displacement = 0;
   if(o.max_displacement)
   {
     max_displacement = *o.max_displacement;
     if(o.max_displacement_in_mel)
       max_displacement *= MD::mean_edge_length(mesh);
-    std::cout << " max_displacement=" << max_displacement;
+    report_out << " max_displacement=" << max_displacement;
     if(o.max_displacement_in_mel)
-      std::cout << " (" << *o.max_displacement << " mean edge lengths)";
+      report_out << " (" << *o.max_displacement << " mean edge lengths)";
   }
-  std::cout << "\n";
+  report_out << "\n";
   const std::size_t folded_before = MD::count_folded_faces(mesh);
   // the creases, on a lightly denoised copy (same indices), as constrained edges of `mesh`
   auto creases = mesh.add_property_map<Mesh::Edge_index, bool>("e:bilateral_denoise_crease", false).first;
   if(o.crease_angle)
   {
     t = Clock::now();
+    progress.stage("creases");
     Mesh light = mesh;
-    MD::denoise_mesh<Concurrency>(light, MD::parameters::strength(0.5));
+    MD::denoise_mesh<Concurrency>(light, MD::parameters::strength(0.5).callback(to_progress));
     auto sharp = light.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
     CGAL::Polygon_mesh_processing::detect_sharp_edges(light, *o.crease_angle, sharp);
     std::size_t count = 0;
     for(auto e : edges(mesh))
       count += (creases[e] = sharp[e]) ? 1 : 0;
-    std::cout << "creases    " << count << " edges over " << *o.crease_angle
+    progress.clear();
+    report_out << "creases    " << count << " edges over " << *o.crease_angle
               << " degrees (detected on a copy denoised at strength 0.5, "
               << std::fixed << std::setprecision(3) << seconds_since(t) << " s), crease_motion="
               << (o.crease_motion == MD::Crease_motion::fit ? "fit" : "along") << "\n"
@@ -427,8 +604,9 @@ int run(Options o)
   }
 
   // no two faces share an edge: the spatial term is irrelevant, any width will do
-  const auto common = parameters_of(o, r, sigma_s, sigma_c > 0 ? sigma_c : 1.0);
+  const auto common = parameters_of(o, r, sigma_s, sigma_c > 0 ? sigma_c : 1.0).callback(to_progress);
   t = Clock::now();
+  progress.stage("denoising");
   auto with_creases = [&](const auto& np) {
     if(o.crease_angle)
       MD::denoise_mesh<Concurrency>(mesh, np.edge_is_constrained_map(creases).crease_motion(o.crease_motion));
@@ -446,31 +624,34 @@ int run(Options o)
   else
     bounded(common);
   const double t_denoise = seconds_since(t);
+  progress.clear();
   mesh.remove_property_map(creases);
-  std::cout << "folded     " << folded_before << " faces in the input, "
-            << MD::count_folded_faces(mesh) << " in the output\n";
+  std::size_t folded_after = 0;
+  if(o.mark_folded) // written with the mesh as its face colours (Surface_mesh's "f:color")
+  {
+    auto folded = mesh.add_property_map<Mesh::Face_index, bool>("f:bilateral_denoise_folded", false).first;
+    folded_after = MD::count_folded_faces(mesh, MD::parameters::folded_face_map(folded));
+    auto colour = mesh.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
+    for(auto f : faces(mesh))
+      colour[f] = folded[f] ? CGAL::IO::Color(230, 20, 20) : CGAL::IO::Color(205, 205, 205);
+    mesh.remove_property_map(folded);
+  }
+  else
+    folded_after = MD::count_folded_faces(mesh);
+  report_out << "folded     " << folded_before << " faces in the input, " << folded_after
+             << " in the output" << (o.mark_folded ? " (red in the output)" : "") << "\n";
 
-  // Write next to the output and rename, so that a failed write leaves no partial file.
+  // Written into the temporary file made at the start, then renamed: a failed write leaves no
+  // partial file.
   t = Clock::now();
-  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  const fs::path tmp = dir / ("." + out.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                              out.extension().string());
-  const bool written = CGAL::IO::write_polygon_mesh(tmp.string(), mesh,
-                                                    CGAL::parameters::stream_precision(17));
-  if(!written)
-  {
-    fs::remove(tmp, ec);
+  progress.stage("writing");
+  if(!write_mesh(output.stream(), *mesh_denoising_cli::format_of(o.output), mesh))
     throw std::runtime_error("cannot write " + o.output);
-  }
-  fs::rename(tmp, out, ec);
-  if(ec)
-  {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + o.output);
-  }
+  output.commit();
+  progress.clear();
   const double t_write = seconds_since(t);
 
-  std::cout << std::fixed << std::setprecision(3)
+  report_out << std::fixed << std::setprecision(3)
             << "time       read " << t_read << " s, automatic parameters " << t_sigma << " s, denoise "
             << t_denoise << " s, write " << t_write << " s\n"
             << "output     " << o.output << "\n";

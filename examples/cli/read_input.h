@@ -66,6 +66,8 @@ struct Read_report
   std::size_t isolated_points = 0;      // vertices of no face (kept; they do not move)
   std::size_t triangulated_polygons = 0;// faces with more than 3 vertices, triangulated
   std::size_t triangles = 0;            // faces of the mesh built
+  // One line per repair, naming the vertices and faces by their 0-based index in the file.
+  std::vector<std::string> details;
 
   // One line per change, for the tool to print.
   std::vector<std::string> notes() const
@@ -310,8 +312,11 @@ inline void check_binary_stl(std::istream& is, std::streamoff size, const std::s
 
 // Merges exactly coincident points, keeping the first of each as it comes in the file; returns how
 // many were merged. (Sorting indices: a tree of points is several times slower on large scans.)
+// `file_index` becomes the file's index of each point kept; each merge is a line of `details`.
 template <typename Point, typename Polygon>
-std::size_t merge_coincident_points(std::vector<Point>& points, std::vector<Polygon>& polygons)
+std::size_t merge_coincident_points(std::vector<Point>& points, std::vector<Polygon>& polygons,
+                                    std::vector<std::size_t>& file_index,
+                                    std::vector<std::string>& details)
 {
   const std::size_t n = points.size();
   std::vector<std::size_t> order(n);
@@ -333,8 +338,15 @@ std::size_t merge_coincident_points(std::vector<Point>& points, std::vector<Poly
     representative[order[k]] = same ? representative[order[k - 1]] : order[k];
     merged += same ? 1 : 0;
   }
+  file_index.resize(n);
+  for(std::size_t i = 0; i < n; ++i)
+    file_index[i] = i;
   if(merged == 0)
     return 0;
+  for(std::size_t i = 0; i < n; ++i)
+    if(representative[i] != i)
+      details.push_back("vertex " + std::to_string(i) + " merged with vertex " +
+                        std::to_string(representative[i]) + ", at the same position");
   std::vector<std::size_t> new_id(n, std::size_t(-1));
   std::vector<Point> kept;
   kept.reserve(n - merged);
@@ -342,8 +354,10 @@ std::size_t merge_coincident_points(std::vector<Point>& points, std::vector<Poly
     if(representative[i] == i)
     {
       new_id[i] = kept.size();
+      file_index[kept.size()] = i;
       kept.push_back(points[i]);
     }
+  file_index.resize(kept.size());
   for(Polygon& p : polygons)
     for(auto& v : p)
       v = new_id[representative[v]];
@@ -353,8 +367,11 @@ std::size_t merge_coincident_points(std::vector<Point>& points, std::vector<Poly
 
 // Drops every polygon on the same vertex set as an earlier one, whatever its orientation; returns
 // how many were dropped.
-template <typename Polygon>
-std::size_t drop_repeated_polygons(std::vector<Polygon>& polygons)
+// on_drop(i, j): polygon i is dropped as a repeat of polygon j (indices before the drop);
+// kept_from[k]: the index before the drop of the k-th polygon kept.
+template <typename Polygon, typename OnDrop>
+std::size_t drop_repeated_polygons(std::vector<Polygon>& polygons, const OnDrop& on_drop,
+                                   std::vector<std::size_t>& kept_from)
 {
   std::vector<Polygon> keys(polygons.size());
   std::vector<std::size_t> order(polygons.size());
@@ -374,15 +391,22 @@ std::size_t drop_repeated_polygons(std::vector<Polygon>& polygons)
     {
       drop[order[k]] = 1;
       ++dropped;
+      on_drop(order[k], order[k - 1]); // dropped, and the one it repeats
     }
+  kept_from.clear();
   if(dropped == 0)
+  {
+    for(std::size_t i = 0; i < polygons.size(); ++i)
+      kept_from.push_back(i);
     return 0;
+  }
   std::size_t out = 0;
   for(std::size_t i = 0; i < polygons.size(); ++i)
     if(!drop[i])
     {
       if(out != i)
         polygons[out] = std::move(polygons[i]);
+      kept_from.push_back(i);
       ++out;
     }
   polygons.resize(out);
@@ -556,16 +580,24 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
                                     std::to_string(points.size()) + " vertices");
 
   // Exactly coincident vertices are one vertex: a seam would otherwise be an open boundary.
-  report.merged_points = internal::merge_coincident_points(points, polygons);
+  std::vector<std::size_t> file_vertex; // per point: its index in the file
+  report.merged_points =
+    internal::merge_coincident_points(points, polygons, file_vertex, report.details);
+  std::vector<std::size_t> file_face(polygons.size()); // per polygon: its index in the file
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    file_face[f] = f;
+  const auto face_name = [&](std::size_t f) { return "face " + std::to_string(file_face[f]); };
 
   // Repeated vertices: drop consecutive repeats; a face left with fewer than 3 distinct vertices,
   // or one that passes twice through a vertex, is dropped.
   {
     std::vector<Polygon> kept;
+    std::vector<std::size_t> kept_file;
     kept.reserve(polygons.size());
     Polygon sorted;
-    for(Polygon& p : polygons)
+    for(std::size_t f = 0; f < polygons.size(); ++f)
     {
+      Polygon& p = polygons[f];
       Polygon q;
       q.reserve(p.size());
       for(std::size_t v : p)
@@ -576,11 +608,20 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
       sorted = q;
       std::sort(sorted.begin(), sorted.end());
       if(q.size() >= 3 && std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end())
+      {
         kept.push_back(std::move(q));
+        kept_file.push_back(file_face[f]);
+      }
       else
+      {
         ++report.dropped_polygons;
+        report.details.push_back(face_name(f) + " dropped: " +
+                                 (q.size() < 3 ? "fewer than 3 distinct vertices"
+                                               : "it passes twice through a vertex"));
+      }
     }
     polygons.swap(kept);
+    file_face.swap(kept_file);
   }
   if(polygons.empty())
     throw std::invalid_argument(name + " has no face with 3 distinct vertices");
@@ -588,19 +629,40 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
   if(std::any_of(polygons.begin(), polygons.end(), [](const Polygon& p) { return p.size() > 3; }))
   {
     std::vector<Polygon> triangles;
+    std::vector<std::size_t> triangle_file;
     triangles.reserve(polygons.size());
-    for(const Polygon& p : polygons)
+    for(std::size_t f = 0; f < polygons.size(); ++f)
+    {
+      const Polygon& p = polygons[f];
       if(p.size() == 3)
         triangles.push_back(p);
       else
       {
         ++report.triangulated_polygons;
         internal::triangulate_polygon(points, p, triangles);
+        report.details.push_back(face_name(f) + ", a polygon of " + std::to_string(p.size()) +
+                                 " vertices, triangulated");
       }
+      triangle_file.resize(triangles.size(), file_face[f]);
+    }
     polygons.swap(triangles);
+    file_face.swap(triangle_file);
   }
 
-  report.duplicate_polygons = internal::drop_repeated_polygons(polygons);
+  {
+    std::vector<std::size_t> kept_from;
+    report.duplicate_polygons = internal::drop_repeated_polygons(
+      polygons,
+      [&](std::size_t dropped, std::size_t repeated) {
+        report.details.push_back(face_name(dropped) + " dropped: a triangle on the vertices of " +
+                                 face_name(repeated));
+      },
+      kept_from);
+    std::vector<std::size_t> kept_file(kept_from.size());
+    for(std::size_t k = 0; k < kept_from.size(); ++k)
+      kept_file[k] = file_face[kept_from[k]];
+    file_face.swap(kept_file);
+  }
 
   {
     std::vector<char> used(points.size(), 0);
@@ -609,6 +671,10 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
         used[v] = 1;
     report.isolated_points =
       static_cast<std::size_t>(std::count(used.begin(), used.end(), char(0)));
+    for(std::size_t v = 0; v < points.size(); ++v)
+      if(!used[v])
+        report.details.push_back("vertex " + std::to_string(file_vertex[v]) +
+                                 " belongs to no face: kept, not moved");
   }
 
   // The common case first: the faces already make an oriented surface.
@@ -660,7 +726,11 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
         for(std::size_t v = 0; v < points_before_orient; ++v)
           id_of.emplace(points[v], v);
         for(std::size_t v = points_before_orient; v < points.size(); ++v)
+        {
           original[v] = id_of.at(points[v]);
+          report.details.push_back("vertex " + std::to_string(file_vertex[original[v]]) +
+                                   " copied, to split a non-manifold vertex or edge");
+        }
       }
       Polygon p;
       for(std::size_t f = 0; f < polygons.size(); ++f)
@@ -693,6 +763,13 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
         to_turn.push_back(face_list[f]);
     for(std::size_t c = 0; c < n_components; ++c)
       report.reversed_faces += (2 * turned[c] > total[c]) ? total[c] - turned[c] : turned[c];
+    for(std::size_t f = 0; f < face_list.size(); ++f)
+    {
+      const std::size_t c = get(component, face_list[f]);
+      if(bool(reversed[f]) != (2 * turned[c] > total[c]))
+        report.details.push_back(face_name(f) +
+                                 " reversed, to agree with the orientation of its component");
+    }
     if(!to_turn.empty())
       PMP::reverse_face_orientations(to_turn, built);
     built.remove_property_map(component);

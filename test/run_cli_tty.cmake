@@ -1,0 +1,26 @@
+# Runs the CLI under a pseudo-terminal (util-linux `script`), stdout to a file, so that what the
+# terminal shows is the tool's stderr; checks the exit code and what the terminal showed.
+#   cmake -DCLI=... -DARGS="a|b|c" -DWORK=dir -DEXPECT_TTY=regex [-DEXPECT_STDOUT=regex] -P run_cli_tty.cmake
+find_program(SCRIPT script)
+if(NOT SCRIPT)
+  message(FATAL_ERROR "needs util-linux's script")
+endif()
+string(REPLACE "|" " " args "${ARGS}")
+set(stdout_file "${WORK}/tty_stdout.txt")
+file(REMOVE "${stdout_file}")
+execute_process(COMMAND "${SCRIPT}" -q -e -c "BILATERAL_DENOISE_PROGRESS_DELAY=0 '${CLI}' ${args} > '${stdout_file}'" /dev/null
+                RESULT_VARIABLE code OUTPUT_VARIABLE tty ERROR_VARIABLE err)
+file(READ "${stdout_file}" out)
+message("exit code ${code}\nterminal:\n${tty}\nstdout:\n${out}\nstderr of script:\n${err}")
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "expected exit code 0, got ${code}")
+endif()
+if(NOT tty MATCHES "${EXPECT_TTY}")
+  message(FATAL_ERROR "the terminal did not show '${EXPECT_TTY}'")
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}'")
+endif()
+if(out MATCHES "%")
+  message(FATAL_ERROR "progress went to stdout")
+endif()
