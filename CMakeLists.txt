@@ -68,6 +68,24 @@ if(MESH_DENOISING_BUILD_FUZZER)
   add_subdirectory(test/fuzz)
 endif()
 
+# The manual (Doxygen): cmake --build build --target doc, into build/doc/html. Any Doxygen
+# warning fails the target. Formulas are drawn by MathJax, by default Debian's libjs-mathjax.
+find_package(Doxygen QUIET)
+set(MESH_DENOISING_MATHJAX_URL "file:///usr/share/javascript/mathjax" CACHE STRING
+    "Where the manual's pages load MathJax 2 from")
+set(MESH_DENOISING_DOC_OUTPUT ${CMAKE_BINARY_DIR}/doc)
+if(DOXYGEN_EXECUTABLE)
+  configure_file(doc/Doxyfile.in ${MESH_DENOISING_DOC_OUTPUT}/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOC_DIR=${MESH_DENOISING_DOC_OUTPUT}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/doc/run_doxygen.cmake
+    COMMENT "Building the manual in ${MESH_DENOISING_DOC_OUTPUT}/html" VERBATIM)
+else()
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E echo "The manual needs Doxygen: apt-get install doxygen, then configure again"
+    COMMAND ${CMAKE_COMMAND} -E false VERBATIM)
+endif()
+
 # Installation: headers and a CMake package, so that downstream code writes
 #   find_package(Mesh_denoising) and target_link_libraries(app Mesh_denoising::Mesh_denoising)
 include(GNUInstallDirs)

@@ -29,9 +29,10 @@ namespace Mesh_denoising {
 class Eigen_conjugate_gradient_traits
 {
 public:
-  using NT = double;
-  using Matrix = CGAL::Eigen_sparse_symmetric_matrix<double>;
-  using Vector = CGAL::Eigen_vector<double>;
+  using NT = double; ///< the number type
+  using Matrix = CGAL::Eigen_sparse_symmetric_matrix<double>; ///< the system's matrix
+  using Vector = CGAL::Eigen_vector<double>;                  ///< a right-hand side or solution
+  /// the Eigen solver behind it
   using Solver = Eigen::ConjugateGradient<Matrix::EigenType, Eigen::Lower,
                                           Eigen::DiagonalPreconditioner<double>>;
 

@@ -20,19 +20,19 @@ struct Automatic_parameters
   /// the noise estimate the automatic amount of smoothing comes from, in mean edge lengths
   /// (`estimate_noise_level()`)
   double noise_level = 0;
-  Scheme scheme = Scheme::local;
+  Scheme scheme = Scheme::local; ///< the normal filter: Scheme I or Scheme II
   Guidance guidance = Guidance::none; ///< `Guidance::none` also with a `guidance_normal_map`
-  Face_neighborhood face_neighborhood = Face_neighborhood::vertex;
+  Face_neighborhood face_neighborhood = Face_neighborhood::vertex; ///< the faces a face is filtered with
   double neighborhood_radius = 0; ///< of `Face_neighborhood::radius`; 0 for the others
-  double sigma_s = 0;
-  double sigma_c = 0;
+  double sigma_s = 0; ///< the range width, on normal (or guidance) differences
+  double sigma_c = 0; ///< the spatial width, in mesh units
   unsigned number_of_iterations = 0; ///< Scheme I: normal iterations, or rounds if interleaved
-  double lambda = 0;                 ///< Scheme II
-  unsigned number_of_vertex_iterations = 0;
-  bool interleave_vertex_updates = false;
-  bool recompute_weights = false;
-  bool repair_fold_overs = false;
-  double strength = 1;
+  double lambda = 0;                 ///< Scheme II: the weight of the data term
+  unsigned number_of_vertex_iterations = 0; ///< vertex iterations (per round, if interleaved)
+  bool interleave_vertex_updates = false; ///< whether vertex iterations follow each normal iteration
+  bool recompute_weights = false; ///< Scheme I: range weights measured again at each iteration
+  bool repair_fold_overs = false; ///< whether the vertex update runs the fold-over repair
+  double strength = 1; ///< the caller's `strength`, which scaled the amount of smoothing
 };
 
 /*!
@@ -52,6 +52,7 @@ struct Automatic_parameters
   Deterministic, the same for any number of threads, and invariant to scale. 0 if no vertex can
   be measured.
 
+  \param tm the triangle mesh
   \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`, `vertex_is_constrained_map`
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
 */
@@ -85,9 +86,10 @@ double estimate_noise_level(const TriangleMesh& tm,
   ("Automatic parameters") gives its results against the best-tuned ones, the 4 held-out models
   apart. Any parameter given in `np` is returned as given.
 
+  \param tm the triangle mesh
   \param np as for `denoise_mesh()`
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
-  \throws `std::invalid_argument` for a parameter out of range, as `denoise_mesh()`.
+  \throws std::invalid_argument for a parameter out of range, as `denoise_mesh()`.
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters>

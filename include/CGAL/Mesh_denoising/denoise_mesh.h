@@ -89,11 +89,15 @@ bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execut
 
   \returns `false` if the callback cancelled the call, `true` otherwise.
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.
-  \throws as the functions it calls; `tm` is unchanged then.
+  \throws std::invalid_argument as the functions it calls do; `tm` is unchanged then.
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+bool
+#else
 std::enable_if_t<internal::is_named_parameters<NamedParameters>::value, bool>
+#endif
 denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
   const internal::Execution exec = internal::execution_of<ConcurrencyTag>();
@@ -120,7 +124,11 @@ denoise_mesh(TriangleMesh& tm, const NamedParameters& np = parameters::default_v
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+bool
+#else
 std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value, bool>
+#endif
 denoise_mesh(const FaceRange& faces, TriangleMesh& tm,
              const NamedParameters& np = parameters::default_values())
 {

@@ -238,7 +238,11 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+bool
+#else
 std::enable_if_t<internal::is_named_parameters<NamedParameters>::value, bool>
+#endif
 filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normals,
                                const NamedParameters& np = parameters::default_values())
 {
@@ -307,7 +311,11 @@ filter_face_normals_local(const TriangleMesh& tm, FaceNormalMap face_normals,
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+bool
+#else
 std::enable_if_t<internal::is_named_parameters<NamedParameters>::value, bool>
+#endif
 filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_normals,
                                 const NamedParameters& np = parameters::default_values())
 {
@@ -341,7 +349,11 @@ filter_face_normals_global(const TriangleMesh& tm, FaceNormalMap face_normals,
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
           typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+bool
+#else
 std::enable_if_t<!internal::is_named_parameters<FaceNormalMap>::value, bool>
+#endif
 filter_face_normals_local(const FaceRange& faces, const TriangleMesh& tm, FaceNormalMap face_normals,
                           const NamedParameters& np = parameters::default_values())
 {
@@ -363,7 +375,11 @@ filter_face_normals_local(const FaceRange& faces, const TriangleMesh& tm, FaceNo
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
           typename FaceNormalMap, typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+bool
+#else
 std::enable_if_t<!internal::is_named_parameters<FaceNormalMap>::value, bool>
+#endif
 filter_face_normals_global(const FaceRange& faces, const TriangleMesh& tm, FaceNormalMap face_normals,
                            const NamedParameters& np = parameters::default_values())
 {
