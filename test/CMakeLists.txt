@@ -126,6 +126,9 @@ if(TARGET bilateral_denoise)
   add_cli_test(mark_folded 0 ARGS ${noisy} ${cli_dir}/marked.ply --mark-folded OUTPUT ${cli_dir}/marked.ply
                EXPECT_OUTPUT ON STDOUT "folded +105 faces in the input, [0-9]+ in the output \\(red in the output\\)")
   add_cli_test(bad_mark_folded 2 ARGS ${noisy} ${cli_dir}/x.obj --mark-folded STDERR "--mark-folded needs an .off or .ply output")
+  file(MAKE_DIRECTORY ${cli_dir}/a_folder.off)
+  add_cli_test(output_is_a_folder 1 ARGS ${noisy} ${cli_dir}/a_folder.off
+               STDOUT "^$" STDERR "^bilateral_denoise: cannot write [^:]*a_folder.off: it is a directory")
   add_cli_test(quiet 0 ARGS ${noisy} ${cli_dir}/quiet.off --quiet OUTPUT ${cli_dir}/quiet.off EXPECT_OUTPUT ON
                STDOUT "^$" STDERR "^$")
   add_cli_test(verbose 0 ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/awkward.off ${cli_dir}/verbose.off -v
