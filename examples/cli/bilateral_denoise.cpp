@@ -17,6 +17,7 @@
 #endif
 
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <cerrno>
@@ -28,9 +29,11 @@
 #include <iomanip>
 #include <initializer_list>
 #include <iostream>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <unistd.h>
 
@@ -338,33 +341,66 @@ double seconds_since(Clock::time_point t)
 }
 
 // The stage and its progress on one line of stderr, redrawn in place, when stderr is a terminal
-// and the run has lasted more than `delay` seconds; nothing otherwise.
+// and the run has lasted more than `delay` seconds; nothing otherwise. A thread of its own draws
+// the stage when the delay is up, so that a long stage with no progress to report (reading a
+// large file) shows too; afterwards the calls redraw it.
 class Progress_line
 {
 public:
-  Progress_line(bool on, double delay) : m_on(on), m_delay(delay), m_start(Clock::now()) {}
-  ~Progress_line() { clear(); }
+  Progress_line(bool on, double delay)
+    : m_on(on), m_delay(delay), m_start(Clock::now())
+  {
+    if(m_on)
+      m_ticker = std::thread([this] {
+        std::unique_lock<std::mutex> lock(m_mutex);
+        const auto deadline = m_start + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(m_delay));
+        if(!m_wake.wait_until(lock, deadline, [this] { return m_stop; }) && m_active)
+          draw(m_fraction);
+      });
+  }
+  ~Progress_line()
+  {
+    {
+      std::lock_guard<std::mutex> lock(m_mutex);
+      m_stop = true;
+    }
+    m_wake.notify_all();
+    if(m_ticker.joinable())
+      m_ticker.join();
+    clear();
+  }
+  Progress_line(const Progress_line&) = delete;
+  Progress_line& operator=(const Progress_line&) = delete;
 
   void stage(const char* name)
   {
+    std::lock_guard<std::mutex> lock(m_mutex);
     m_stage = name;
+    m_active = true;
+    m_fraction = -1;
     draw(-1);
   }
   // fraction in [0, 1] of the current stage; true: go on
   bool operator()(double fraction)
   {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_fraction = fraction;
     draw(fraction);
     return true;
   }
+  // erases the line, until the next stage
   void clear()
   {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_active = false;
     if(m_drawn)
       std::cerr << "\r\033[K" << std::flush;
     m_drawn = false;
   }
 
 private:
-  void draw(double fraction)
+  void draw(double fraction) // with m_mutex held
   {
     if(!m_on || seconds_since(m_start) < m_delay)
       return;
@@ -383,6 +419,12 @@ private:
   bool m_on;
   double m_delay;
   Clock::time_point m_start;
+  std::mutex m_mutex;
+  std::condition_variable m_wake;
+  std::thread m_ticker;
+  bool m_stop = false;
+  bool m_active = false;
+  double m_fraction = -1;
   const char* m_stage = "";
   const char* m_drawn_stage = nullptr;
   int m_percent = -2;
