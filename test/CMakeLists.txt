@@ -49,7 +49,7 @@ if(TARGET bilateral_denoise)
   file(MAKE_DIRECTORY ${cli_dir})
   set(noisy ${MESH_DENOISING_DATA_DIR}/fandisk_noisy.off)
   function(add_cli_test name code)
-    cmake_parse_arguments(T "" "OUTPUT;EXPECT_OUTPUT;STDOUT;STDERR;PREPARE;UNCHANGED" "ARGS" ${ARGN})
+    cmake_parse_arguments(T "TTY" "OUTPUT;EXPECT_OUTPUT;STDOUT;REJECT_STDOUT;STDERR;PREPARE;UNCHANGED" "ARGS" ${ARGN})
     string(REPLACE ";" "|" args "${T_ARGS}") # a CMake list would split the command line
     set(defs -DCLI=$<TARGET_FILE:bilateral_denoise> "-DARGS=${args}" -DEXPECT_CODE=${code})
     if(T_OUTPUT)
@@ -60,6 +60,12 @@ if(TARGET bilateral_denoise)
     endif()
     if(T_STDERR)
       list(APPEND defs "-DEXPECT_STDERR=${T_STDERR}")
+    endif()
+    if(T_REJECT_STDOUT)
+      list(APPEND defs "-DREJECT_STDOUT=${T_REJECT_STDOUT}")
+    endif()
+    if(T_TTY)
+      list(APPEND defs -DTTY=ON -DWORK=${cli_dir})
     endif()
     if(T_PREPARE)
       list(APPEND defs "-DPREPARE=${T_PREPARE}")
@@ -139,12 +145,11 @@ if(TARGET bilateral_denoise)
                EXPECT_OUTPUT ON STDERR "^$")
   set_tests_properties(cli.no_progress_without_terminal PROPERTIES ENVIRONMENT BILATERAL_DENOISE_PROGRESS_DELAY=0)
   find_program(MESH_DENOISING_SCRIPT script)
-  if(MESH_DENOISING_SCRIPT)
-    add_test(NAME cli.progress_on_terminal
-             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:bilateral_denoise> "-DARGS=${noisy}|${cli_dir}/tty.off"
-                     -DWORK=${cli_dir} "-DEXPECT_TTY=reading.*denoising [0-9]+%.*denoising 100%.*writing"
-                     "-DEXPECT_STDOUT=folded +105 faces in the input"
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_tty.cmake)
+  if(MESH_DENOISING_SCRIPT) # a terminal: the stages and the percentage on stderr, none on stdout
+    add_cli_test(progress_on_terminal 0 TTY ARGS ${noisy} ${cli_dir}/tty.off OUTPUT ${cli_dir}/tty.off
+                 EXPECT_OUTPUT ON STDOUT "folded +105 faces in the input" REJECT_STDOUT "%"
+                 STDERR "reading.*denoising [0-9]+%.*denoising 100%.*writing")
+    set_tests_properties(cli.progress_on_terminal PROPERTIES ENVIRONMENT BILATERAL_DENOISE_PROGRESS_DELAY=0)
   endif()
   add_cli_test(same_path 1 ARGS ${cli_dir}/same.off ${cli_dir}/same.off
                PREPARE "${noisy}|${cli_dir}/same.off" UNCHANGED ${cli_dir}/same.off STDERR "same file")

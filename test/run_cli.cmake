@@ -1,6 +1,9 @@
 # Runs the CLI once and checks its exit code and output file.
 #   cmake -DCLI=... -DARGS="a|b|c" -DEXPECT_CODE=N [-DOUTPUT=path -DEXPECT_OUTPUT=ON|OFF]
-#         [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex] [-DPREPARE=copy:src:dst] -P run_cli.cmake
+#         [-DEXPECT_STDOUT=regex] [-DREJECT_STDOUT=regex] [-DEXPECT_STDERR=regex]
+#         [-DPREPARE=copy:src:dst] [-DTTY=ON -DWORK=dir] -P run_cli.cmake
+# With TTY, the tool runs under a pseudo-terminal (util-linux `script`) with stdout to a file in
+# WORK, so that what the terminal shows is its stderr, checked as such.
 if(DEFINED OUTPUT)
   file(REMOVE "${OUTPUT}")
 endif()
@@ -10,14 +13,31 @@ if(DEFINED PREPARE)
   list(GET prep 1 dst)
   configure_file("${src}" "${dst}" COPYONLY)
 endif()
-string(REPLACE "|" ";" ARGS "${ARGS}")
-execute_process(COMMAND "${CLI}" ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-message("exit code ${code}\nstdout:\n${out}\nstderr:\n${err}")
+if(TTY)
+  find_program(SCRIPT script)
+  if(NOT SCRIPT)
+    message(FATAL_ERROR "needs util-linux's script")
+  endif()
+  string(REPLACE "|" " " args "${ARGS}")
+  set(stdout_file "${WORK}/tty_stdout.txt")
+  file(REMOVE "${stdout_file}")
+  execute_process(COMMAND "${SCRIPT}" -q -e -c "'${CLI}' ${args} > '${stdout_file}'" /dev/null
+                  RESULT_VARIABLE code OUTPUT_VARIABLE err ERROR_VARIABLE script_err)
+  file(READ "${stdout_file}" out)
+  message("exit code ${code}\nstdout:\n${out}\nterminal (stderr):\n${err}\nscript's own stderr:\n${script_err}")
+else()
+  string(REPLACE "|" ";" ARGS "${ARGS}")
+  execute_process(COMMAND "${CLI}" ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("exit code ${code}\nstdout:\n${out}\nstderr:\n${err}")
+endif()
 if(NOT code STREQUAL "${EXPECT_CODE}")
   message(FATAL_ERROR "expected exit code ${EXPECT_CODE}, got ${code}")
 endif()
 if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
   message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}'")
+endif()
+if(DEFINED REJECT_STDOUT AND out MATCHES "${REJECT_STDOUT}")
+  message(FATAL_ERROR "stdout matches '${REJECT_STDOUT}', which it must not")
 endif()
 if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'")
