@@ -511,14 +511,16 @@ bool write_mesh(std::ostream& os, mesh_denoising_cli::Format format, const Mesh&
 
 int run(Options o)
 {
+  // the report: on stdout, or nowhere with --quiet
+  std::ostream quiet(nullptr);
+  std::ostream& report_out = o.report == Options::Report::quiet ? quiet : std::cout;
 #if defined(CGAL_LINKED_WITH_TBB)
   std::optional<tbb::global_control> limit;
   if(o.threads > 0)
     limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
 #else
   if(o.threads > 1)
-    if(o.report != Options::Report::quiet)
-      std::cout << "note       built without TBB: --threads " << o.threads << " runs on one thread\n";
+    report_out << "note       built without TBB: --threads " << o.threads << " runs on one thread\n";
 #endif
   const fs::path in(o.input), out(o.output);
   if(!supported_extension(in))
@@ -533,9 +535,6 @@ int run(Options o)
   if(fs::exists(out, ec) && fs::equivalent(in, out, ec))
     throw std::invalid_argument("OUTPUT is the same file as INPUT; choose another path");
   Output_file output(out);
-  // the report: on stdout, or nowhere with --quiet
-  std::ostream quiet(nullptr);
-  std::ostream& report_out = o.report == Options::Report::quiet ? quiet : std::cout;
   Progress_line progress(::isatty(STDERR_FILENO) == 1, progress_delay());
   const std::function<bool(double)> to_progress = [&](double f) { return progress(f); };
   progress.stage("reading");
@@ -546,7 +545,8 @@ int run(Options o)
   if(!file)
     throw std::invalid_argument("cannot open " + o.input);
   const mesh_denoising_cli::Read_report report =
-    mesh_denoising_cli::read_triangle_mesh(file, *mesh_denoising_cli::format_of(o.input), o.input, mesh);
+    mesh_denoising_cli::read_triangle_mesh(file, *mesh_denoising_cli::format_of(o.input), o.input,
+                                           mesh, o.report == Options::Report::verbose);
   const double t_read = seconds_since(t);
   progress.clear();
   report_out << "input      " << o.input << ": " << report.points << " vertices, " << report.polygons

@@ -27,6 +27,7 @@
 #include <cstring>
 #include <istream>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -66,7 +67,8 @@ struct Read_report
   std::size_t isolated_points = 0;      // vertices of no face (kept; they do not move)
   std::size_t triangulated_polygons = 0;// faces with more than 3 vertices, triangulated
   std::size_t triangles = 0;            // faces of the mesh built
-  // One line per repair, naming the vertices and faces by their 0-based index in the file.
+  // One line per repair, naming the vertices and faces by their 0-based index in the file (only
+  // if read_triangle_mesh was asked for them).
   std::vector<std::string> details;
 
   // One line per change, for the tool to print.
@@ -312,11 +314,12 @@ inline void check_binary_stl(std::istream& is, std::streamoff size, const std::s
 
 // Merges exactly coincident points, keeping the first of each as it comes in the file; returns how
 // many were merged. (Sorting indices: a tree of points is several times slower on large scans.)
-// `file_index` becomes the file's index of each point kept; each merge is a line of `details`.
+// `file_index` becomes the file's index of each point kept; each merge is a line of `details`,
+// if not null.
 template <typename Point, typename Polygon>
 std::size_t merge_coincident_points(std::vector<Point>& points, std::vector<Polygon>& polygons,
                                     std::vector<std::size_t>& file_index,
-                                    std::vector<std::string>& details)
+                                    std::vector<std::string>* details)
 {
   const std::size_t n = points.size();
   std::vector<std::size_t> order(n);
@@ -339,13 +342,12 @@ std::size_t merge_coincident_points(std::vector<Point>& points, std::vector<Poly
     merged += same ? 1 : 0;
   }
   file_index.resize(n);
-  for(std::size_t i = 0; i < n; ++i)
-    file_index[i] = i;
+  std::iota(file_index.begin(), file_index.end(), std::size_t(0));
   if(merged == 0)
     return 0;
-  for(std::size_t i = 0; i < n; ++i)
+  for(std::size_t i = 0; details != nullptr && i < n; ++i)
     if(representative[i] != i)
-      details.push_back("vertex " + std::to_string(i) + " merged with vertex " +
+      details->push_back("vertex " + std::to_string(i) + " merged with vertex " +
                         std::to_string(representative[i]) + ", at the same position");
   std::vector<std::size_t> new_id(n, std::size_t(-1));
   std::vector<Point> kept;
@@ -394,12 +396,6 @@ std::size_t drop_repeated_polygons(std::vector<Polygon>& polygons, const OnDrop&
       on_drop(order[k], order[k - 1]); // dropped, and the one it repeats
     }
   kept_from.clear();
-  if(dropped == 0)
-  {
-    for(std::size_t i = 0; i < polygons.size(); ++i)
-      kept_from.push_back(i);
-    return 0;
-  }
   std::size_t out = 0;
   for(std::size_t i = 0; i < polygons.size(); ++i)
     if(!drop[i])
@@ -505,7 +501,7 @@ bool is_rotation_of_reversed(const Polygon& p, const Polygon& original)
 // then left empty.
 template <typename Mesh>
 Read_report read_triangle_mesh(std::istream& is, Format format, const std::string& name,
-                               Mesh& mesh)
+                               Mesh& mesh, bool details = false)
 {
   using Point = typename boost::property_traits<
     typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
@@ -582,10 +578,15 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
   // Exactly coincident vertices are one vertex: a seam would otherwise be an open boundary.
   std::vector<std::size_t> file_vertex; // per point: its index in the file
   report.merged_points =
-    internal::merge_coincident_points(points, polygons, file_vertex, report.details);
+    internal::merge_coincident_points(points, polygons, file_vertex,
+                                      details ? &report.details : nullptr);
   std::vector<std::size_t> file_face(polygons.size()); // per polygon: its index in the file
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    file_face[f] = f;
+  std::iota(file_face.begin(), file_face.end(), std::size_t(0));
+  // a line of report.details, made only if they were asked for
+  const auto detail = [&](const auto& line) {
+    if(details)
+      report.details.push_back(line());
+  };
   const auto face_name = [&](std::size_t f) { return "face " + std::to_string(file_face[f]); };
 
   // Repeated vertices: drop consecutive repeats; a face left with fewer than 3 distinct vertices,
@@ -615,9 +616,11 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
       else
       {
         ++report.dropped_polygons;
-        report.details.push_back(face_name(f) + " dropped: " +
-                                 (q.size() < 3 ? "fewer than 3 distinct vertices"
-                                               : "it passes twice through a vertex"));
+        detail([&] {
+          return face_name(f) + " dropped: " +
+                 (q.size() < 3 ? "fewer than 3 distinct vertices"
+                               : "it passes twice through a vertex");
+        });
       }
     }
     polygons.swap(kept);
@@ -640,8 +643,10 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
       {
         ++report.triangulated_polygons;
         internal::triangulate_polygon(points, p, triangles);
-        report.details.push_back(face_name(f) + ", a polygon of " + std::to_string(p.size()) +
-                                 " vertices, triangulated");
+        detail([&] {
+          return face_name(f) + ", a polygon of " + std::to_string(p.size()) +
+                 " vertices, triangulated";
+        });
       }
       triangle_file.resize(triangles.size(), file_face[f]);
     }
@@ -654,8 +659,10 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
     report.duplicate_polygons = internal::drop_repeated_polygons(
       polygons,
       [&](std::size_t dropped, std::size_t repeated) {
-        report.details.push_back(face_name(dropped) + " dropped: a triangle on the vertices of " +
-                                 face_name(repeated));
+        detail([&] {
+          return face_name(dropped) + " dropped: a triangle on the vertices of " +
+                 face_name(repeated);
+        });
       },
       kept_from);
     std::vector<std::size_t> kept_file(kept_from.size());
@@ -673,8 +680,10 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
       static_cast<std::size_t>(std::count(used.begin(), used.end(), char(0)));
     for(std::size_t v = 0; v < points.size(); ++v)
       if(!used[v])
-        report.details.push_back("vertex " + std::to_string(file_vertex[v]) +
-                                 " belongs to no face: kept, not moved");
+        detail([&] {
+          return "vertex " + std::to_string(file_vertex[v]) +
+                 " belongs to no face: kept, not moved";
+        });
   }
 
   // The common case first: the faces already make an oriented surface.
@@ -728,8 +737,10 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
         for(std::size_t v = points_before_orient; v < points.size(); ++v)
         {
           original[v] = id_of.at(points[v]);
-          report.details.push_back("vertex " + std::to_string(file_vertex[original[v]]) +
-                                   " copied, to split a non-manifold vertex or edge");
+          detail([&] {
+            return "vertex " + std::to_string(file_vertex[original[v]]) +
+                   " copied, to split a non-manifold vertex or edge";
+          });
         }
       }
       Polygon p;
@@ -767,8 +778,10 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
     {
       const std::size_t c = get(component, face_list[f]);
       if(bool(reversed[f]) != (2 * turned[c] > total[c]))
-        report.details.push_back(face_name(f) +
-                                 " reversed, to agree with the orientation of its component");
+        detail([&] {
+          return face_name(f) +
+                 " reversed, to agree with the orientation of its component";
+        });
     }
     if(!to_turn.empty())
       PMP::reverse_face_orientations(to_turn, built);
