@@ -2,17 +2,19 @@
 // the peak memory is this run's own):
 //
 //   scaling MESH [--subdivide N] [--scheme local|global|guided] [--repeat R] [--label NAME]
-//           [--threads T] [--fixed-weights 0|1] [--repair-fold-overs 0|1]
+//           [--threads T] [--fixed-weights 0|1] [--repair-fold-overs 0|1] [--rounds K]
 //
 // The mesh is Loop-subdivided N times, perturbed with seeded Gaussian noise (0.2 x mean edge
 // length, seed 1), then denoised with the vertex neighbourhood, sigma_s = 0.35, 20 normal
 // iterations with the range weights recomputed each time (local; --fixed-weights 1: measured
 // once) or lambda = 0.01 (global), and 10 vertex iterations; or (guided) with the guided method
-// at its defaults (guidance(Guidance::patch) alone); with the fold-over repair unless
+// at its defaults (guidance(Guidance::patch) alone; --rounds K fixes its number of rounds, which
+// the defaults choose from the noise level, so that every size does the same work per face:
+// scheme "guided-K"); with the fold-over repair unless
 // --repair-fold-overs 0; on T threads (default 1; with
 // CGAL::Parallel_if_available_tag, so T > 1 needs TBB). Prints CSV rows
 //   label,faces,scheme,threads,stage,seconds,rss_after_load_mb,peak_rss_mb
-// (scheme: local, local-fixed, global or guided)
+// (scheme: local, local-fixed, global, guided or guided-K)
 // with the median over R runs of each stage, then of the whole library call (`denoise_mesh`,
 // stage "library call"), which is what a user's program pays.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -83,7 +85,7 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "usage: scaling MESH [--subdivide N] [--scheme local|global] [--repeat R] [--label NAME]\n");
     return 2;
   }
-  int subdivide = 0, repeat = 1, threads = 1;
+  int subdivide = 0, repeat = 1, threads = 1, rounds = 0;
   bool fixed_weights = false, repair = true;
   std::string scheme = "local", label = argv[1];
   for(int i = 2; i + 1 < argc; i += 2)
@@ -96,6 +98,7 @@ int main(int argc, char** argv)
     else if(a == "--threads") threads = std::max(1, std::stoi(v));
     else if(a == "--fixed-weights") fixed_weights = v == "1";
     else if(a == "--repair-fold-overs") repair = v != "0";
+    else if(a == "--rounds") rounds = std::max(0, std::stoi(v));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
 
@@ -128,109 +131,114 @@ int main(int argc, char** argv)
                     .number_of_vertex_iterations(10)
                     .recompute_weights(!fixed_weights)
                     .repair_fold_overs(repair);
-  // the guided method at its defaults
-  const auto guided_np = MD::parameters::guidance(MD::Guidance::patch).repair_fold_overs(repair);
+  // the guided method at its defaults, or with its rounds given
+  const auto guided_defaults = MD::parameters::guidance(MD::Guidance::patch).repair_fold_overs(repair);
   const bool guided = scheme == "guided";
-  const MDI::Settings s = guided ? MDI::read_settings(guided_np) : MDI::read_settings(np);
+  auto measure = [&](const auto& guided_np) {
+    const MDI::Settings s = guided ? MDI::read_settings(guided_np) : MDI::read_settings(np);
 
-  std::map<std::string, std::vector<double>> times;
-  std::vector<std::string> order;
-  auto stage = [&](const std::string& name, auto&& f) {
-    const auto t = Clock::now();
-    f();
-    if(times.find(name) == times.end())
-      order.push_back(name);
-    times[name].push_back(std::chrono::duration<double>(Clock::now() - t).count());
+    std::map<std::string, std::vector<double>> times;
+    std::vector<std::string> order;
+    auto stage = [&](const std::string& name, auto&& f) {
+      const auto t = Clock::now();
+      f();
+      if(times.find(name) == times.end())
+        order.push_back(name);
+      times[name].push_back(std::chrono::duration<double>(Clock::now() - t).count());
+    };
+
+    for(int r = 0; r < repeat; ++r)
+    {
+      Mesh m = mesh;
+      MDI::Problem p;
+      std::vector<MDI::Vec3> normals;
+      if(guided)
+        stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, guided_np, true, exec); });
+      else
+        stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, np, true, exec); });
+      std::vector<MDI::Vec3> x;
+      if(guided)
+      {
+        // the number of rounds from the noise level, then the interleaved rounds: filter (with the
+        // patch guidance) and vertex update together; the stage is named with the rounds chosen
+        auto solver = MDI::choose_solver(guided_np);
+        MDI::Settings automatic = s;
+        stage("noise level", [&] { MDI::resolve_automatic(p, automatic, exec); });
+        stage("guided rounds (K=" + std::to_string(automatic.normal_iterations) + ")", [&] {
+          MDI::denoise(p, automatic, solver, x, normals, MDI::Progress{}, exec);
+        });
+      }
+      else if(scheme == "local")
+      {
+        std::vector<MDI::Local_weight> w;
+        stage("weights", [&] {
+          w = MDI::local_weights(p.field, p.sigma_s, p.sigma_c, s.recompute_weights, p.guide(), exec);
+        });
+        stage("normal filtering", [&] {
+          MDI::iterate_local(p.field, w, p.sigma_s, s.normal_iterations, s.recompute_weights,
+                             p.guide(), normals, MDI::Progress{}, exec);
+        });
+      }
+      else
+      {
+        // the default solver's path: matrix-free conjugate gradient (internal/global_cg.h)
+        MDI::Global_weights g;
+        std::unique_ptr<MDI::Global_operator> P;
+        stage("weights", [&] { g = MDI::global_weights(p.field, p.field.normals, p.sigma_s, p.sigma_c, exec); });
+        stage("operator", [&] {
+          P = std::make_unique<MDI::Global_operator>(p.field.neighbors, g.W, g.has_row, g.A,
+                                                     s.lambda, exec);
+        });
+        stage("solve", [&] {
+          MDI::solve_global_matrix_free(p.field, g, s.lambda, *P, MDI::Cg_settings{}, normals, exec);
+        });
+      }
+      if(!guided)
+      {
+        x = p.mesh.points;
+        stage("vertex update", [&] {
+          MDI::update_vertices(p.mesh, normals, s.vertex_update(), x, MDI::Progress{}, exec);
+        });
+      }
+      stage("write back", [&] { MDI::write_points(m, p.mesh, x, np); });
+    }
+    std::vector<double> call;
+    for(int r = 0; r < repeat; ++r)
+    {
+      Mesh m = mesh;
+      const auto t = Clock::now();
+      const auto scheme_np = np.scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
+      if(guided && threads > 1)
+        MD::denoise_mesh<CGAL::Parallel_if_available_tag>(m, guided_np);
+      else if(guided)
+        MD::denoise_mesh<CGAL::Sequential_tag>(m, guided_np);
+      else if(threads > 1)
+        MD::denoise_mesh<CGAL::Parallel_if_available_tag>(m, scheme_np);
+      else
+        MD::denoise_mesh<CGAL::Sequential_tag>(m, scheme_np);
+      call.push_back(std::chrono::duration<double>(Clock::now() - t).count());
+    }
+    std::sort(call.begin(), call.end());
+
+    const double peak = peak_mb();
+    const std::string variant = scheme == "local" && fixed_weights ? "local-fixed"
+                                : guided && rounds > 0             ? "guided-" + std::to_string(rounds)
+                                                                   : scheme;
+    double total = 0;
+    for(const std::string& name : order)
+    {
+      std::vector<double>& t = times[name];
+      std::sort(t.begin(), t.end());
+      const double median = t[t.size() / 2];
+      total += median;
+      std::printf("%s,%zu,%s,%d,%s,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh), variant.c_str(),
+                  threads, name.c_str(), median, rss_loaded, peak);
+    }
+    std::printf("%s,%zu,%s,%d,stages,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh),
+                variant.c_str(), threads, total, rss_loaded, peak);
+    std::printf("%s,%zu,%s,%d,library call,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh),
+                variant.c_str(), threads, call[call.size() / 2], rss_loaded, peak_mb());
+    return 0;
   };
-
-  for(int r = 0; r < repeat; ++r)
-  {
-    Mesh m = mesh;
-    MDI::Problem p;
-    std::vector<MDI::Vec3> normals;
-    if(guided)
-      stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, guided_np, true, exec); });
-    else
-      stage("read mesh and adjacency", [&] { p = MDI::read_problem(m, s, np, true, exec); });
-    std::vector<MDI::Vec3> x;
-    if(guided)
-    {
-      // the number of rounds from the noise level, then the interleaved rounds: filter (with the
-      // patch guidance) and vertex update together; the stage is named with the rounds chosen
-      auto solver = MDI::choose_solver(guided_np);
-      MDI::Settings automatic = s;
-      stage("noise level", [&] { MDI::resolve_automatic(p, automatic, exec); });
-      stage("guided rounds (K=" + std::to_string(automatic.normal_iterations) + ")", [&] {
-        MDI::denoise(p, automatic, solver, x, normals, MDI::Progress{}, exec);
-      });
-    }
-    else if(scheme == "local")
-    {
-      std::vector<MDI::Local_weight> w;
-      stage("weights", [&] {
-        w = MDI::local_weights(p.field, p.sigma_s, p.sigma_c, s.recompute_weights, p.guide(), exec);
-      });
-      stage("normal filtering", [&] {
-        MDI::iterate_local(p.field, w, p.sigma_s, s.normal_iterations, s.recompute_weights,
-                           p.guide(), normals, MDI::Progress{}, exec);
-      });
-    }
-    else
-    {
-      // the default solver's path: matrix-free conjugate gradient (internal/global_cg.h)
-      MDI::Global_weights g;
-      std::unique_ptr<MDI::Global_operator> P;
-      stage("weights", [&] { g = MDI::global_weights(p.field, p.field.normals, p.sigma_s, p.sigma_c, exec); });
-      stage("operator", [&] {
-        P = std::make_unique<MDI::Global_operator>(p.field.neighbors, g.W, g.has_row, g.A,
-                                                   s.lambda, exec);
-      });
-      stage("solve", [&] {
-        MDI::solve_global_matrix_free(p.field, g, s.lambda, *P, MDI::Cg_settings{}, normals, exec);
-      });
-    }
-    if(!guided)
-    {
-      x = p.mesh.points;
-      stage("vertex update", [&] {
-        MDI::update_vertices(p.mesh, normals, s.vertex_update(), x, MDI::Progress{}, exec);
-      });
-    }
-    stage("write back", [&] { MDI::write_points(m, p.mesh, x, np); });
-  }
-  std::vector<double> call;
-  for(int r = 0; r < repeat; ++r)
-  {
-    Mesh m = mesh;
-    const auto t = Clock::now();
-    const auto scheme_np = np.scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
-    if(guided && threads > 1)
-      MD::denoise_mesh<CGAL::Parallel_if_available_tag>(m, guided_np);
-    else if(guided)
-      MD::denoise_mesh<CGAL::Sequential_tag>(m, guided_np);
-    else if(threads > 1)
-      MD::denoise_mesh<CGAL::Parallel_if_available_tag>(m, scheme_np);
-    else
-      MD::denoise_mesh<CGAL::Sequential_tag>(m, scheme_np);
-    call.push_back(std::chrono::duration<double>(Clock::now() - t).count());
-  }
-  std::sort(call.begin(), call.end());
-
-  const double peak = peak_mb();
-  const std::string variant = scheme == "local" && fixed_weights ? "local-fixed" : scheme;
-  double total = 0;
-  for(const std::string& name : order)
-  {
-    std::vector<double>& t = times[name];
-    std::sort(t.begin(), t.end());
-    const double median = t[t.size() / 2];
-    total += median;
-    std::printf("%s,%zu,%s,%d,%s,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh), variant.c_str(),
-                threads, name.c_str(), median, rss_loaded, peak);
-  }
-  std::printf("%s,%zu,%s,%d,stages,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh),
-              variant.c_str(), threads, total, rss_loaded, peak);
-  std::printf("%s,%zu,%s,%d,library call,%.6f,%.1f,%.1f\n", label.c_str(), num_faces(mesh),
-              variant.c_str(), threads, call[call.size() / 2], rss_loaded, peak_mb());
-  return 0;
+  return rounds > 0 ? measure(guided_defaults.number_of_iterations(rounds)) : measure(guided_defaults);
 }
