@@ -2,13 +2,14 @@
 //   denoise_pair NOISY CLEAN [--scheme local|global] [--sigma-s S (automatic)] [--normal-iterations K]
 //                [--vertex-iterations T] [--lambda L] [--strength S] [--neighborhood vertex|edge]
 //                [--recompute-weights | --fixed-weights] [--prevent-inversions]
-//                [--solver cg|eigen-cg|ldlt] [--repeat N] [--guidance none|patch|oracle]
+//                [--solver cg|eigen-cg|ldlt] [--repeat N] [--guidance none|patch|automatic|oracle]
 //                [--neighborhood vertex|edge|radius] [--radius R] [--interleave 0|1]
 //                [--keep-fold-overs] [--write OUT] [--cgal-relaxation N [--cgal-sharp-angle A]]
 //                [--max-displacement X] [--creases true|detected [--crease-angle A]
 //                [--crease-motion along|fit]] [--region half]
 //   Without --guidance, the plain filter with the options given; with --guidance patch, the
-//   guided method's defaults for what is not given; oracle: the clean mesh's normals as the
+//   guided method's defaults for what is not given; automatic: the guidance that the library's
+//   defaults choose for NOISY (then as none or patch); oracle: the clean mesh's normals as the
 //   guidance field (guidance_normal_map), with the guided defaults.
 //   cg: the default (matrix-free); eigen-cg: the same method through the solver traits, on the
 //   assembled matrix with Eigen's ConjugateGradient; ldlt: Eigen's SimplicialLDLT
@@ -23,8 +24,11 @@
 //   --region half: denoise_mesh(faces, tm, np) on the faces whose centroid has x below the
 //   median; also prints the mean distance to CLEAN (in mean edge lengths) of the region's moving
 //   vertices within three rings of its border, and of the others.
-// Prints the noise level estimate, then one line: E_v / mean edge length, MSAE, mean angle, flipped faces, and the median wall
-// time of the library call (no I/O) over N runs.
+// Prints the noise level estimate; the output's flipped faces by cause (where the ground truth is
+// folded itself, against the area-weighted mean of its faces around its vertices; where the face
+// took the ground-truth normal of a face around its vertices, within 18 degrees, as across a sharp
+// crease; others); then one line: E_v / mean edge length, MSAE, mean angle, flipped faces, folded
+// faces (count_folded_faces), and the median wall time of the library call (no I/O) over N runs.
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -42,8 +46,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -112,6 +118,11 @@ int main(int argc, char** argv)
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
+  // automatic: the guidance the library's defaults choose for this mesh
+  if(guidance == "automatic")
+    guidance = MD::automatic_parameters(
+                 noisy, MD::parameters::scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local))
+                     .guidance == MD::Guidance::patch ? "patch" : "none";
   const bool guided = guidance != "none";
   // the library's own choices for this mesh and the method chosen, for what is not given
   const MD::Automatic_parameters d = MD::automatic_parameters(
@@ -308,6 +319,55 @@ int main(int argc, char** argv)
     std::printf("region of %zu faces: within three rings of its border %.4f, further in %.4f\n",
                 region.size(), band / double(std::max<std::size_t>(in_band, 1)),
                 inner / double(std::max<std::size_t>(in_inner, 1)));
+  }
+  // The output's flipped faces by cause: the ground truth is folded there itself (its normal
+  // points away from the area-weighted mean ground-truth normal of the faces that share a vertex
+  // with it), or the face took the ground-truth normal of such a neighbour (within 18 degrees:
+  // across a sharp crease, the other side's), or neither.
+  {
+    std::vector<Kernel::Vector_3> truth(num_faces(clean)), mine(num_faces(m));
+    auto area_normal = [](const Mesh& tm, Mesh::Face_index f) {
+      const auto h = tm.halfedge(f);
+      const auto& a = tm.point(tm.source(h));
+      const auto& b = tm.point(tm.target(h));
+      const auto& c = tm.point(tm.target(tm.next(h)));
+      return CGAL::cross_product(b - a, c - a); // twice the area, along the normal
+    };
+    for(auto f : faces(clean))
+      truth[f.idx()] = area_normal(clean, f);
+    for(auto f : faces(m))
+      mine[f.idx()] = area_normal(m, f);
+    auto unit = [](const Kernel::Vector_3& v) {
+      const double l = std::sqrt(CGAL::to_double(v.squared_length()));
+      return l > 0 ? v / l : v;
+    };
+    std::size_t folded_truth = 0, other_normal = 0, rest = 0;
+    for(auto f : faces(m))
+    {
+      const Kernel::Vector_3 nt = unit(truth[f.idx()]), no = unit(mine[f.idx()]);
+      if(!(nt * no < 0))
+        continue;
+      Kernel::Vector_3 ring = CGAL::NULL_VECTOR;
+      double closest = -1;
+      std::set<std::size_t> around;
+      for(auto h : CGAL::halfedges_around_face(m.halfedge(f), m))
+        for(auto g : CGAL::faces_around_target(h, m))
+          if(g != Mesh::null_face() && g != f)
+            around.insert(g.idx());
+      for(std::size_t g : around)
+      {
+        ring = ring + truth[g];
+        closest = std::max(closest, CGAL::to_double(no * unit(truth[g])));
+      }
+      if(ring * nt < 0)
+        ++folded_truth;
+      else if(closest >= 0.95)
+        ++other_normal;
+      else
+        ++rest;
+    }
+    std::printf("flipped faces of the output: %zu where the ground truth is folded, %zu with a "
+                "neighbour's ground-truth normal, %zu others\n", folded_truth, other_normal, rest);
   }
   const MD::Normal_error before = MD::normal_error<Kernel>(noisy, clean);
   const MD::Normal_error after = MD::normal_error<Kernel>(m, clean);
