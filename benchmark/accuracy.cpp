@@ -2,7 +2,10 @@
 // defaults and over a parameter grid, and appends the results to CSV files.
 //
 //   accuracy --label NAME --clean CLEAN (--noisy NOISY | --noise gaussian|impulsive|normal|mixed --level L --seed S)
-//            [--grid quick|full] --out DIR
+//            [--grid quick|full|none] --out DIR
+//
+// --grid none: this package's three methods at their defaults only, with and without the repair
+// (no grid, no baselines), for a quick look at what a change of the defaults does.
 //
 // DIR/table.csv gets two rows per method: its defaults, and the grid point of least E_v (re-run
 // alone, so that its time is that of one plain run); and, for the three methods of this package,
@@ -356,7 +359,7 @@ int main(int argc, char** argv)
       else throw std::runtime_error("unknown option " + a);
     }
     if(c.label.empty() || clean.empty() || (noisy.empty() == noise_kind.empty()))
-      throw std::runtime_error("usage: accuracy --label NAME --clean CLEAN (--noisy NOISY | --noise KIND --level L --seed S) [--grid quick|full] --out DIR");
+      throw std::runtime_error("usage: accuracy --label NAME --clean CLEAN (--noisy NOISY | --noise KIND --level L --seed S) [--grid quick|full|none] --out DIR");
     c.clean = read_mesh(clean);
     c.model = std::filesystem::path(clean).stem().string();
     if(!noisy.empty())
@@ -389,18 +392,24 @@ int main(int argc, char** argv)
     c.mel = MD::mean_edge_length(c.clean);
     c.truth = std::make_unique<MD::Ground_truth<Kernel, Mesh>>(c.clean);
     std::filesystem::create_directories(out);
-    const bool quick = grid == "quick";
+    const bool quick = grid == "quick" || grid == "none";
+    const bool defaults_only = grid == "none"; // this package's three methods, their defaults only
 
     const Scores input = score(c, c.noisy, 0.0, true);
     write_table_row(out, c, Config{"(noisy input)", "", {}}, "input", input);
 
     const auto t_all = Clock::now();
-    for(const Method& m : {scheme_one(quick, c.noisy), scheme_two(quick), guided(quick, c.noisy), unf(quick),
-                           bmf(quick, c.mel), pmc(quick, c.mel)})
+    std::vector<Method> methods{scheme_one(quick, c.noisy), scheme_two(quick), guided(quick, c.noisy)};
+    if(!defaults_only)
+      for(Method m : {unf(quick), bmf(quick, c.mel), pmc(quick, c.mel)})
+        methods.push_back(std::move(m));
+    for(const Method& m : methods)
     {
       const auto t_method = Clock::now();
       const Scores d = run_config(c, m.defaults, true);
       write_table_row(out, c, m.defaults, "defaults", d);
+      if(defaults_only)
+        continue;
       // the defaults compete too (where they run the grid's method), so that "tuned" is never
       // worse than "defaults"
       double best = m.defaults_compete ? d.ev : HUGE_VAL;

@@ -1059,6 +1059,25 @@ TEST_CASE(fold_over_is_unfolded)
   // back inside the ring it was pushed out of
   CHECK(std::abs(repaired.point(pushed).x() - 5) < 0.5 && std::abs(repaired.point(pushed).y() - 5) < 0.5);
 
+  // Targets that agree with the fold (each face's own normal, folded ones pointing down), as the
+  // bilateral filter leaves a cluster of faces folded together: the tangential term leaves faces
+  // that agree with their targets as they are, the fold sweep gives the folded ones their
+  // neighbours' targets and unfolds them, in the plane.
+  auto own = grid.add_property_map<Mesh::Face_index, Vector>("f:own", Vector(0, 0, 1)).first;
+  for(auto f : faces(grid))
+    own[f] = CGAL::Polygon_mesh_processing::compute_face_normal(f, grid);
+  Mesh agreeing_kept = grid, agreeing = grid;
+  CHECK(MD::update_vertex_positions(agreeing_kept, own, params::repair_fold_overs(false)));
+  CHECK(MD::update_vertex_positions(agreeing, own));
+  for(auto v : vertices(grid))
+    off_plane = std::max(off_plane, std::abs(agreeing.point(v).z()));
+  std::cout << "  targets agreeing with the fold: " << MD::count_folded_faces(agreeing_kept)
+            << " folded faces without the repair, " << MD::count_folded_faces(agreeing) << " with it"
+            << std::endl;
+  CHECK(MD::count_folded_faces(agreeing_kept) == folded);
+  CHECK(MD::count_folded_faces(agreeing) == 0);
+  CHECK(off_plane == 0);
+
   // the same in the whole pipeline, on the shipped noisy fandisk: folded faces of the output
   // far fewer than the input's, and fewer than without the repair
   const Mesh noisy = load(shipped + "/fandisk_noisy.off");

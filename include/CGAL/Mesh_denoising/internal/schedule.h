@@ -90,8 +90,9 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
                        : (progress.end >= 0 ? progress.end : progress.offset + progress.scale);
     const Progress vertex_progress{progress.callback, start + round_share * normal_share,
                                    round_share * (1.0 - normal_share), end};
-    if(!update_vertices(p.mesh, normals, s.vertex_update(&p.mesh.points), x, vertex_progress, exec,
-                        &origin))
+    Vertex_update update = s.vertex_update(&p.mesh.points);
+    update.sweep_folds = r + 1 == rounds; // the fold sweep after the last round only
+    if(!update_vertices(p.mesh, normals, update, x, vertex_progress, exec, &origin))
       return false;
   }
   return true;

@@ -9,6 +9,7 @@
 
 #include <CGAL/Mesh_denoising/parameters.h>
 #include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
+#include <CGAL/Mesh_denoising/internal/neighborhoods.h>
 
 #include <algorithm>
 #include <array>
@@ -61,12 +62,13 @@ struct Vertex_update
 {
   unsigned iterations = 0;
   bool prevent_inversions = false; // see limit_steps
-  bool repair_fold_overs = false;  // the tangential term, see update_vertices
+  bool repair_fold_overs = false;  // the tangential term and the fold sweep, see update_vertices
   // no vertex ends farther than this from its position in `input` (the positions the whole
   // pipeline started from, which may differ from those of this call's x); HUGE_VAL: no bound
   double maximum_displacement = HUGE_VAL;
   const std::vector<Vec3>* input = nullptr;
   Crease_motion creases = Crease_motion::fit; // how the vertices of constrained edges move
+  bool sweep_folds = true; // with repair_fold_overs: end with the fold sweep (sweep_folds)
 };
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
@@ -186,7 +188,8 @@ struct Centroid_and_heights
   std::array<float, 3> height;
 };
 
-// Vertex updating of Sun et al. 2007 (Eq. 8 there): T Jacobi iterations of
+// update_vertices without the fold sweep (below). Vertex updating of Sun et al. 2007 (Eq. 8
+// there): T Jacobi iterations of
 // x_v <- x_v + 1/|F(v)| sum_{j in F(v)} n_j (n_j . (c_j - x_v)), with the centroids c_j of the
 // current positions. Fixed vertices do not move. On the caller's constrained edges, with
 // Crease_motion::along, a vertex on a crease line moves along the line only, its steps projected
@@ -211,9 +214,10 @@ struct Centroid_and_heights
 // the size of the mesh, not of its distance from the origin, and cancel no more than the direct
 // form.
 // Returns false if cancelled.
-inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
-                            const Vertex_update& u, std::vector<Vec3>& x, const Progress& progress,
-                            const Execution& exec = {}, const Vec3* origin = nullptr)
+inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                                 const Vertex_update& u, std::vector<Vec3>& x,
+                                 const Progress& progress, const Execution& exec = {},
+                                 const Vec3* origin = nullptr)
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
   if(u.iterations == 0 || nv == 0)
@@ -405,6 +409,266 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
     if(!progress(double(it + 1) / double(u.iterations)))
       return false;
   }
+  return true;
+}
+
+// ---- The fold sweep: what the tangential term leaves folded.
+//
+// A cluster of two or more faces folded together keeps its fold through the iterations above:
+// the bilateral filter's range weight favours the neighbour folded the same way, so the targets
+// of the cluster agree with its fold, and the tangential term, which leaves faces that agree with
+// their targets as they are, does not see it. The sweep finds the faces folded at the current
+// positions as count_folded_faces does (the normal points away from the area-weighted mean normal
+// of the faces across its edges), gives each the area-weighted mean of those faces' targets,
+// and runs sweep_iterations more iterations (normal and tangential terms) in which only the
+// vertices of the folded faces and of the faces around them move; up to fold_sweeps times, until
+// no face is folded; a pass that leaves as many folded faces around the folds as it found is
+// undone, and ends the sweep. Not with prevent_face_inversions, which forbids unfolding. Elsewhere
+// nothing moves, so the sweep changes E_v little and keeps
+// features in place; it runs on the part of the mesh around the folds only
+// (fold_neighbourhood), so its cost follows the number of folds. Measured on the benchmark's
+// cases in doc/results.md, "Fold-overs".
+constexpr unsigned fold_sweeps = 3;
+constexpr unsigned sweep_iterations = 4;
+
+// The face across edge k of face f (from corner k to corner k + 1), or no_face on a border or on
+// an edge of three or more faces.
+inline Index face_across(const Flat_mesh& m, std::size_t f, int k)
+{
+  const Index u = m.faces[f][k], w = m.faces[f][(k + 1) % 3];
+  Index across = no_face;
+  for(Index q = m.vertex_faces.begin(u); q < m.vertex_faces.end(u); ++q)
+  {
+    const Index g = m.vertex_faces.items[q];
+    const std::array<Index, 3>& t = m.faces[g];
+    if(g != Index(f) && (t[0] == w || t[1] == w || t[2] == w))
+    {
+      if(across != no_face)
+        return no_face;
+      across = g;
+    }
+  }
+  return across;
+}
+
+inline Vec3 area_normal(const Flat_mesh& m, const std::vector<Vec3>& x, std::size_t f)
+{
+  const std::array<Index, 3>& t = m.faces[f];
+  return cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]); // twice the area, along the normal
+}
+
+// Per face, 1 where it is folded at the positions x (count_folded_faces' test), for the faces in
+// `check` (all if it is empty; 0 for the others).
+inline std::vector<char> folded_at(const Flat_mesh& m, const std::vector<Vec3>& x,
+                                   const std::vector<Index>& check, const Execution& exec)
+{
+  std::vector<char> folded(m.number_of_faces(), 0);
+  const bool all = check.empty();
+  for_blocks(exec, all ? m.number_of_faces() : check.size(), [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i)
+    {
+      const std::size_t f = all ? i : check[i];
+      Vec3 mean;
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index g = face_across(m, f, k);
+        if(g != no_face)
+          mean += area_normal(m, x, g);
+      }
+      folded[f] = dot(mean, area_normal(m, x, f)) < 0;
+    }
+  });
+  return folded;
+}
+
+// The part of a mesh that a sweep moves: the faces around its moving vertices, the vertices of
+// those faces (the others fixed), and where each came from.
+struct Fold_neighbourhood
+{
+  Flat_mesh mesh;
+  std::vector<Index> vertex, face; // its vertex or face -> the whole mesh's
+};
+
+inline Fold_neighbourhood fold_neighbourhood(const Flat_mesh& m, const std::vector<Vec3>& x,
+                                             const std::vector<char>& moves)
+{
+  const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
+  Fold_neighbourhood n;
+  std::vector<Index> at(nv, no_vertex);
+  std::vector<char> taken(nf, 0);
+  for(std::size_t v = 0; v < nv; ++v)
+    if(moves[v])
+      for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+        taken[m.vertex_faces.items[k]] = 1;
+  for(std::size_t f = 0; f < nf; ++f)
+    if(taken[f])
+    {
+      std::array<Index, 3> t;
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index v = m.faces[f][k];
+        if(at[v] == no_vertex)
+        {
+          at[v] = Index(n.vertex.size());
+          n.vertex.push_back(v);
+        }
+        t[k] = at[v];
+      }
+      n.face.push_back(Index(f));
+      n.mesh.faces.push_back(t);
+    }
+  const std::size_t sv = n.vertex.size();
+  n.mesh.points.resize(sv);
+  n.mesh.is_fixed.resize(sv);
+  n.mesh.vertex_faces.offsets.assign(sv + 1, 0);
+  for(std::size_t i = 0; i < sv; ++i)
+  {
+    n.mesh.points[i] = x[n.vertex[i]];
+    n.mesh.is_fixed[i] = m.is_fixed[n.vertex[i]] || !moves[n.vertex[i]];
+  }
+  for(const std::array<Index, 3>& t : n.mesh.faces)
+    for(Index v : t)
+      ++n.mesh.vertex_faces.offsets[v + 1];
+  for(std::size_t i = 0; i < sv; ++i)
+    n.mesh.vertex_faces.offsets[i + 1] += n.mesh.vertex_faces.offsets[i];
+  n.mesh.vertex_faces.items.resize(n.mesh.vertex_faces.offsets[sv]);
+  std::vector<Index> fill(n.mesh.vertex_faces.offsets.begin(), n.mesh.vertex_faces.offsets.end() - 1);
+  for(std::size_t f = 0; f < n.mesh.faces.size(); ++f) // in increasing face index
+    for(Index v : n.mesh.faces[f])
+      n.mesh.vertex_faces.items[fill[v]++] = Index(f);
+  if(!m.crease_line.empty()) // the caller's creases, for the moving vertices
+  {
+    n.mesh.crease_line.resize(sv);
+    n.mesh.crease_junction.resize(sv);
+    for(std::size_t i = 0; i < sv; ++i)
+    {
+      const std::array<Index, 2>& e = m.crease_line[n.vertex[i]];
+      for(int k = 0; k < 2; ++k)
+        n.mesh.crease_line[i][k] = e[k] == no_vertex ? no_vertex : at[e[k]];
+      if(n.mesh.crease_line[i][0] == no_vertex || n.mesh.crease_line[i][1] == no_vertex)
+        n.mesh.crease_line[i] = {no_vertex, no_vertex};
+      n.mesh.crease_junction[i] = m.crease_junction[n.vertex[i]];
+    }
+  }
+  return n;
+}
+
+// The fold sweep of update_vertices, after its iterations, with their settings `u` and origin o.
+inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                        const Vertex_update& u, std::vector<Vec3>& x, const Execution& exec,
+                        const Vec3& o)
+{
+  const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
+  // the faces to test: all, then those that a sweep moved and the faces across their edges (the
+  // others and their neighbours kept their places)
+  std::vector<Index> check;
+  for(unsigned sweep = 0; sweep < fold_sweeps; ++sweep)
+  {
+    const std::vector<char> folded = folded_at(m, x, check, exec);
+    std::vector<char> moves(nv, 0);
+    bool any = false;
+    for(std::size_t f = 0; f < nf; ++f)
+      if(folded[f])
+      {
+        any = true;
+        for(Index v : m.faces[f])
+          moves[v] = 1;
+      }
+    if(!any)
+      return;
+    std::vector<char> grown(moves); // and the vertices of the faces around them
+    for(const std::array<Index, 3>& t : m.faces)
+      if(moves[t[0]] || moves[t[1]] || moves[t[2]])
+        grown[t[0]] = grown[t[1]] = grown[t[2]] = 1;
+    moves.swap(grown);
+    Fold_neighbourhood n = fold_neighbourhood(m, x, moves);
+    std::vector<Vec3> targets(n.face.size()), y = n.mesh.points, input;
+    for(std::size_t i = 0; i < n.face.size(); ++i)
+    {
+      const Index f = n.face[i];
+      targets[i] = normals[f];
+      if(!folded[f])
+        continue;
+      Vec3 mean; // the area-weighted mean target of the faces across its edges
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index g = face_across(m, f, k);
+        if(g != no_face)
+          mean += std::sqrt(squared_length(area_normal(m, x, g))) * normals[g];
+      }
+      if(normalize(mean))
+        targets[i] = mean;
+    }
+    Vertex_update v = u;
+    v.iterations = sweep_iterations;
+    if(u.input)
+    {
+      input.resize(n.vertex.size());
+      for(std::size_t i = 0; i < n.vertex.size(); ++i)
+        input[i] = (*u.input)[n.vertex[i]];
+      v.input = &input;
+    }
+    update_vertices_once(n.mesh, targets, v, y, Progress{}, Execution{}, &o);
+    // the faces whose fold test the pass can change: those it moves and those across their edges
+    std::vector<char> near(nf, 0);
+    for(Index f : n.face)
+    {
+      near[f] = 1;
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index g = face_across(m, f, k);
+        if(g != no_face)
+          near[g] = 1;
+      }
+    }
+    check.clear();
+    for(std::size_t f = 0; f < nf; ++f)
+      if(near[f])
+        check.push_back(Index(f));
+    // kept only if it leaves fewer folded faces there than it found (on a scanner's slivers the
+    // iterations can fold faces of their own)
+    auto count_folded = [&]() {
+      const std::vector<char> now = folded_at(m, x, check, exec);
+      std::size_t c = 0;
+      for(Index f : check)
+        c += now[f] ? 1 : 0;
+      return c;
+    };
+    const std::size_t before = count_folded();
+    for(std::size_t i = 0; i < n.vertex.size(); ++i)
+      std::swap(x[n.vertex[i]], y[i]);
+    if(count_folded() >= before)
+    {
+      for(std::size_t i = 0; i < n.vertex.size(); ++i)
+        x[n.vertex[i]] = y[i];
+      return;
+    }
+  }
+}
+
+// Vertex updating of Sun et al. 2007 and, with `repair_fold_overs`, the tangential term and the
+// fold sweep: update_vertices_once, then sweep_folds (if u.sweep_folds). With a bound on the
+// displacement and no `input`, the bound is taken from the positions x of this call.
+// Returns false if cancelled.
+inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                            const Vertex_update& u, std::vector<Vec3>& x, const Progress& progress,
+                            const Execution& exec = {}, const Vec3* origin = nullptr)
+{
+  if(u.iterations == 0 || m.number_of_vertices() == 0)
+    return true;
+  const Vec3 o = origin ? *origin : bounding_box_center(x);
+  // the sweep unfolds faces, which prevent_face_inversions forbids: not with the guard
+  if(!(u.repair_fold_overs && u.sweep_folds) || u.prevent_inversions)
+    return update_vertices_once(m, normals, u, x, progress, exec, &o);
+  // the sweep's bound is from the positions of this call too
+  const bool bounded = u.maximum_displacement < HUGE_VAL;
+  const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
+  Vertex_update v = u;
+  if(bounded && !u.input)
+    v.input = &start;
+  if(!update_vertices_once(m, normals, v, x, progress, exec, &o))
+    return false;
+  sweep_folds(m, normals, v, x, exec, o);
   return true;
 }
 
