@@ -118,17 +118,17 @@ int main(int argc, char** argv)
     else if(a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
-  // automatic: the guidance the library's defaults choose for this mesh
-  if(guidance == "automatic")
-    guidance = MD::automatic_parameters(
-                 noisy, MD::parameters::scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local))
-                     .guidance == MD::Guidance::patch ? "patch" : "none";
-  const bool guided = guidance != "none";
-  // the library's own choices for this mesh and the method chosen, for what is not given
+  // the library's own choices for this mesh and the method asked for (automatic: the guidance
+  // its defaults choose), for what is not given
   const MD::Automatic_parameters d = MD::automatic_parameters(
-    noisy, MD::parameters::guidance(guided ? MD::Guidance::patch : MD::Guidance::none)
+    noisy, MD::parameters::guidance(guidance == "automatic" ? MD::Guidance::automatic
+                                    : guidance == "none"    ? MD::Guidance::none
+                                                            : MD::Guidance::patch)
              .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local)
              .strength(strength));
+  if(guidance == "automatic")
+    guidance = d.guidance == MD::Guidance::patch ? "patch" : "none";
+  const bool guided = guidance != "none";
   if(!(sigma_given && sigma_s > 0))
     sigma_s = d.sigma_s;
   if(!k_given)

@@ -371,12 +371,19 @@ struct Face_geometry
   double area;
 };
 
+// Face f's normal at the positions x, times twice its area.
+inline Vec3 area_normal(const Flat_mesh& m, const std::vector<Vec3>& x, std::size_t f)
+{
+  const std::array<Index, 3>& t = m.faces[f];
+  return cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]);
+}
+
 inline Face_geometry face_geometry(const Flat_mesh& m, const std::vector<Vec3>& x, std::size_t f)
 {
   const Vec3& a = x[m.faces[f][0]];
   const Vec3& b = x[m.faces[f][1]];
   const Vec3& c = x[m.faces[f][2]];
-  Face_geometry g{cross(b - a, c - a), one_third * (a + b + c), 0.0};
+  Face_geometry g{area_normal(m, x, f), one_third * (a + b + c), 0.0};
   g.area = 0.5 * std::sqrt(squared_length(g.normal));
   if(!normalize(g.normal))
     g.normal = Vec3{};

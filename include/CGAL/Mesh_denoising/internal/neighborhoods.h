@@ -410,10 +410,25 @@ inline bool joined(const Flat_mesh& m, Index q, Index r)
   return false;
 }
 
-// Per face, the face across each of its edges (the k-th halfedge's, from corner k - 1 to corner
-// k): no_face on a border, many_faces on an edge of three or more faces.
 constexpr Index no_face = ~Index(0), many_faces = ~Index(1);
 
+// The face across the k-th edge of face f (its k-th halfedge's, from corner k - 1 to corner k):
+// no_face on a border, many_faces on an edge of three or more faces.
+inline Index face_across(const Flat_mesh& m, std::size_t f, int k)
+{
+  const Index u = m.faces[f][(k + 2) % 3], w = m.faces[f][k];
+  Index found = no_face;
+  for(Index q = m.vertex_faces.begin(u); q < m.vertex_faces.end(u); ++q)
+  {
+    const Index g = m.vertex_faces.items[q];
+    const std::array<Index, 3>& t = m.faces[g];
+    if(g != Index(f) && (t[0] == w || t[1] == w || t[2] == w))
+      found = found == no_face ? g : many_faces;
+  }
+  return found;
+}
+
+// Per face, face_across for each of its edges.
 inline std::vector<std::array<Index, 3>> faces_across(const Flat_mesh& m, const Execution& exec)
 {
   std::vector<std::array<Index, 3>> across;
@@ -421,18 +436,7 @@ inline std::vector<std::array<Index, 3>> faces_across(const Flat_mesh& m, const 
   for_blocks(exec, m.number_of_faces(), [&](std::size_t b, std::size_t e) {
     for(std::size_t f = b; f < e; ++f)
       for(int k = 0; k < 3; ++k)
-      {
-        const Index u = m.faces[f][(k + 2) % 3], w = m.faces[f][k];
-        Index found = no_face;
-        for(Index q = m.vertex_faces.begin(u); q < m.vertex_faces.end(u); ++q)
-        {
-          const Index g = m.vertex_faces.items[q];
-          const std::array<Index, 3>& t = m.faces[g];
-          if(g != Index(f) && (t[0] == w || t[1] == w || t[2] == w))
-            found = found == no_face ? g : many_faces;
-        }
-        across[f][k] = found;
-      }
+        across[f][k] = face_across(m, f, k);
   });
   return across;
 }

@@ -431,31 +431,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
 constexpr unsigned fold_sweeps = 3;
 constexpr unsigned sweep_iterations = 4;
 
-// The face across edge k of face f (from corner k to corner k + 1), or no_face on a border or on
-// an edge of three or more faces.
-inline Index face_across(const Flat_mesh& m, std::size_t f, int k)
-{
-  const Index u = m.faces[f][k], w = m.faces[f][(k + 1) % 3];
-  Index across = no_face;
-  for(Index q = m.vertex_faces.begin(u); q < m.vertex_faces.end(u); ++q)
-  {
-    const Index g = m.vertex_faces.items[q];
-    const std::array<Index, 3>& t = m.faces[g];
-    if(g != Index(f) && (t[0] == w || t[1] == w || t[2] == w))
-    {
-      if(across != no_face)
-        return no_face;
-      across = g;
-    }
-  }
-  return across;
-}
-
-inline Vec3 area_normal(const Flat_mesh& m, const std::vector<Vec3>& x, std::size_t f)
-{
-  const std::array<Index, 3>& t = m.faces[f];
-  return cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]); // twice the area, along the normal
-}
+// The order in which the sweep visits a face's edges (face_across's k): corners 0-1, 1-2, 2-0.
+constexpr int edge_order[3] = {1, 2, 0};
 
 // Per face, 1 where it is folded at the positions x (count_folded_faces' test), for the faces in
 // `check` (all if it is empty; 0 for the others).
@@ -469,10 +446,10 @@ inline std::vector<char> folded_at(const Flat_mesh& m, const std::vector<Vec3>& 
     {
       const std::size_t f = all ? i : check[i];
       Vec3 mean;
-      for(int k = 0; k < 3; ++k)
+      for(int k : edge_order)
       {
         const Index g = face_across(m, f, k);
-        if(g != no_face)
+        if(g != no_face && g != many_faces)
           mean += area_normal(m, x, g);
       }
       folded[f] = dot(mean, area_normal(m, x, f)) < 0;
@@ -559,12 +536,11 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
                         const Vec3& o)
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
-  // the faces to test: all, then those that a sweep moved and the faces across their edges (the
-  // others and their neighbours kept their places)
-  std::vector<Index> check;
+  // the folded faces: of all at first, then of those that the pass before moved and the faces
+  // across their edges (the others and their neighbours kept their places)
+  std::vector<char> folded = folded_at(m, x, {}, exec);
   for(unsigned sweep = 0; sweep < fold_sweeps; ++sweep)
   {
-    const std::vector<char> folded = folded_at(m, x, check, exec);
     std::vector<char> moves(nv, 0);
     bool any = false;
     for(std::size_t f = 0; f < nf; ++f)
@@ -590,10 +566,10 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
       if(!folded[f])
         continue;
       Vec3 mean; // the area-weighted mean target of the faces across its edges
-      for(int k = 0; k < 3; ++k)
+      for(int k : edge_order)
       {
         const Index g = face_across(m, f, k);
-        if(g != no_face)
+        if(g != no_face && g != many_faces)
           mean += std::sqrt(squared_length(area_normal(m, x, g))) * normals[g];
       }
       if(normalize(mean))
@@ -614,35 +590,36 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
     for(Index f : n.face)
     {
       near[f] = 1;
-      for(int k = 0; k < 3; ++k)
+      for(int k : edge_order)
       {
         const Index g = face_across(m, f, k);
-        if(g != no_face)
+        if(g != no_face && g != many_faces)
           near[g] = 1;
       }
     }
-    check.clear();
+    std::vector<Index> check;
     for(std::size_t f = 0; f < nf; ++f)
       if(near[f])
         check.push_back(Index(f));
     // kept only if it leaves fewer folded faces there than it found (on a scanner's slivers the
     // iterations can fold faces of their own)
-    auto count_folded = [&]() {
-      const std::vector<char> now = folded_at(m, x, check, exec);
+    auto count = [&](const std::vector<char>& marked) {
       std::size_t c = 0;
       for(Index f : check)
-        c += now[f] ? 1 : 0;
+        c += marked[f] ? 1 : 0;
       return c;
     };
-    const std::size_t before = count_folded();
+    const std::size_t before = count(folded_at(m, x, check, exec));
     for(std::size_t i = 0; i < n.vertex.size(); ++i)
       std::swap(x[n.vertex[i]], y[i]);
-    if(count_folded() >= before)
+    std::vector<char> after = folded_at(m, x, check, exec);
+    if(count(after) >= before)
     {
       for(std::size_t i = 0; i < n.vertex.size(); ++i)
         x[n.vertex[i]] = y[i];
       return;
     }
+    folded = std::move(after); // the next pass's
   }
 }
 
