@@ -179,13 +179,27 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
   return t;
 }
 
-// What the tangential term's iterations gather per face besides g_j (see update_vertices):
-// c_j - o, and for each corner the square of its height over the opposite edge along the
-// target normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal).
-struct Centroid_and_heights
+// What the tangential term's iterations gather per face (see update_vertices): g_j, c_j - o,
+// and for each corner the square of its height over the opposite edge along the target normal,
+// n . 2A / |opposite edge| (+inf for a face folded against its target normal). In one cache line,
+// so that each face of a vertex costs one load (the gathers bound these iterations: measured on
+// nefertiti-100k, 3.3 ms an iteration with g_j and the rest in two arrays, 2.5 ms with one).
+struct alignas(64) Tangential_face
 {
-  Vec3 c;
+  Vec3 g, c;
   std::array<float, 3> height;
+};
+
+// The scratch arrays of update_vertices_once, kept by update_vertices for the fold sweep, which
+// reuses g for the faces' area normals instead of asking for fresh memory: on the machine of the
+// benchmark pages, a page touched for the first time costs about 11 microseconds (13 MB in 37 ms).
+struct Vertex_update_buffers
+{
+  std::vector<std::array<double, 7>> frame; // per vertex: M_v, then 1/|F(v)|
+  std::vector<std::array<double, 6>> free;  // per vertex, with the tangential term: P_v
+  std::vector<unsigned char> corner;        // per incidence of vertex_faces: v's corner in the face
+  std::vector<Vec3> g, step, tangent;
+  std::vector<Tangential_face> tf;
 };
 
 // update_vertices without the fold sweep (below). Vertex updating of Sun et al. 2007 (Eq. 8
@@ -217,7 +231,8 @@ struct Centroid_and_heights
 inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& normals,
                                  const Vertex_update& u, std::vector<Vec3>& x,
                                  const Progress& progress, const Execution& exec = {},
-                                 const Vec3* origin = nullptr)
+                                 const Vec3* origin = nullptr,
+                                 Vertex_update_buffers* buffers = nullptr)
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
   if(u.iterations == 0 || nv == 0)
@@ -231,12 +246,14 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
   const std::vector<Vec3>& input = u.input ? *u.input : start;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
+  Vertex_update_buffers local;
+  Vertex_update_buffers& buf = buffers ? *buffers : local;
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
-  std::vector<std::array<double, 7>> frame;
-  std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
+  std::vector<std::array<double, 7>>& frame = buf.frame;
+  std::vector<std::array<double, 6>>& free = buf.free; // per vertex, with the tangential term: P_v
   resize_large(frame, nv);
-  std::vector<unsigned char> corner; // per incidence of vertex_faces, with the tangential term:
-                                     // the vertex's corner in the face
+  std::vector<unsigned char>& corner = buf.corner; // per incidence of vertex_faces, with the
+                                                 // tangential term: the vertex's corner in the face
   if(tangential)
   {
     resize_large(free, nv);
@@ -272,11 +289,12 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       for(std::size_t v = begin; v < end; v += free_block)
         free_directions(frame.data() + v, std::min(free_block, end - v), free.data() + v);
   });
-  std::vector<Vec3> g, step;
-  std::vector<Centroid_and_heights> ch; // with the tangential term
+  std::vector<Vec3>& g = buf.g;
+  std::vector<Vec3>& step = buf.step;
+  std::vector<Tangential_face>& tf = buf.tf; // with the tangential term
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
   // of each iteration that projects on it (zero for a vertex on no crease line)
-  std::vector<Vec3> tangent;
+  std::vector<Vec3>& tangent = buf.tangent;
   if(creases)
     resize_large(tangent, nv);
   auto along_crease = [&](std::size_t v, const Vec3& d) {
@@ -285,7 +303,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   };
   resize_large(g, nf);
   if(tangential)
-    resize_large(ch, nf);
+    resize_large(tf, nf);
   if(u.prevent_inversions || tangential)
     resize_large(step, nv);
   // The normal term's step of vertex v from the sum s of g over its faces.
@@ -337,19 +355,22 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       {
         const auto& t = m.faces[f];
         const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
-        g[f] = dot(normals[f], cf) * normals[f];
-        if(tangential_now)
+        const Vec3 gf = dot(normals[f], cf) * normals[f];
+        if(!tangential_now)
+          g[f] = gf;
+        else
         {
           // the edges opposite the corners 2, 0 and 1
           const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
           const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
-          ch[f].c = cf;
+          Tangential_face& r = tf[f];
+          r.g = gf;
+          r.c = cf;
           if(f0 > 0)
-            ch[f].height = {float(f0 * f0 / squared_length(e1)),
-                            float(f0 * f0 / squared_length(e2)),
-                            float(f0 * f0 / squared_length(e0))};
+            r.height = {float(f0 * f0 / squared_length(e1)), float(f0 * f0 / squared_length(e2)),
+                        float(f0 * f0 / squared_length(e0))};
           else
-            ch[f].height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
+            r.height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
         }
       }
     });
@@ -368,10 +389,10 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             double lowest = HUGE_VAL; // the least squared height of the faces around v
             for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
             {
-              const Index f = m.vertex_faces.items[k];
-              s += g[f];
-              sc += ch[f].c;
-              lowest = std::min(lowest, double(ch[f].height[corner[k]]));
+              const Tangential_face& r = tf[m.vertex_faces.items[k]];
+              s += r.g;
+              sc += r.c;
+              lowest = std::min(lowest, double(r.height[corner[k]]));
             }
             d = normal_step(v, s);
             if(slide)
@@ -434,25 +455,63 @@ constexpr unsigned sweep_iterations = 4;
 // The order in which the sweep visits a face's edges (face_across's k): corners 0-1, 1-2, 2-0.
 constexpr int edge_order[3] = {1, 2, 0};
 
-// Per face, 1 where it is folded at the positions x (count_folded_faces' test), for the faces in
-// `check` (all if it is empty; 0 for the others).
-inline std::vector<char> folded_at(const Flat_mesh& m, const std::vector<Vec3>& x,
-                                   const std::vector<Index>& check, const Execution& exec)
+// Whether face f is folded (count_folded_faces' test), from the faces' area normals `area`.
+inline bool folded_face(const Flat_mesh& m, const std::vector<Vec3>& area, std::size_t f)
 {
-  std::vector<char> folded(m.number_of_faces(), 0);
-  const bool all = check.empty();
-  for_blocks(exec, all ? m.number_of_faces() : check.size(), [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end; ++i)
+  Vec3 mean;
+  for(int k : edge_order)
+  {
+    const Index g = face_across(m, f, k);
+    if(g != no_face && g != many_faces)
+      mean += area[g];
+  }
+  return dot(mean, area[f]) < 0;
+}
+
+// Whether the area normals of v's faces lie within 44 degrees of their sum, so that any two of
+// them are less than 88 degrees apart. The faces across a face's edges share a vertex with it
+// and are in that vertex's fan, so a face whose three vertices are flat is not folded: the fold
+// tests below look up the faces across edges only for the others (measured on nefertiti-100k
+// after the iterations: 12 ms for the test of every face, 3 to 4 ms with this).
+inline bool flat_vertex(const Flat_mesh& m, const std::vector<Vec3>& area, std::size_t v)
+{
+  constexpr double cos2_44 = 0.51744; // cos^2 of 44 degrees, rounded down
+  const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
+  Vec3 sum;
+  for(Index k = b; k < e; ++k)
+    sum += area[m.vertex_faces.items[k]];
+  const double s2 = squared_length(sum);
+  for(Index k = b; k < e; ++k)
+  {
+    const Vec3& a = area[m.vertex_faces.items[k]];
+    const double d = dot(a, sum);
+    if(!(d > 0 && d * d > cos2_44 * squared_length(a) * s2))
+      return false;
+  }
+  return true;
+}
+
+// Per face, 1 where it is folded at the positions x, with `area` set to every face's area normal
+// there.
+inline std::vector<char> folded_faces_at(const Flat_mesh& m, const std::vector<Vec3>& x,
+                                         std::vector<Vec3>& area, const Execution& exec)
+{
+  const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
+  resize_large(area, nf);
+  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t f = begin; f < end; ++f)
+      area[f] = area_normal(m, x, f);
+  });
+  std::vector<char> flat(nv), folded(nf);
+  for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t v = begin; v < end; ++v)
+      flat[v] = flat_vertex(m, area, v);
+  });
+  for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t f = begin; f < end; ++f)
     {
-      const std::size_t f = all ? i : check[i];
-      Vec3 mean;
-      for(int k : edge_order)
-      {
-        const Index g = face_across(m, f, k);
-        if(g != no_face && g != many_faces)
-          mean += area_normal(m, x, g);
-      }
-      folded[f] = dot(mean, area_normal(m, x, f)) < 0;
+      const std::array<Index, 3>& t = m.faces[f];
+      folded[f] = !(flat[t[0]] && flat[t[1]] && flat[t[2]]) && folded_face(m, area, f);
     }
   });
   return folded;
@@ -466,34 +525,34 @@ struct Fold_neighbourhood
   std::vector<Index> vertex, face; // its vertex or face -> the whole mesh's
 };
 
+// The neighbourhood of the vertices `moving` (marked in `moves`); `at` is scratch of one entry
+// per vertex of m, no_vertex on entry and on return.
 inline Fold_neighbourhood fold_neighbourhood(const Flat_mesh& m, const std::vector<Vec3>& x,
-                                             const std::vector<char>& moves)
+                                             const std::vector<Index>& moving,
+                                             const std::vector<char>& moves,
+                                             std::vector<Index>& at)
 {
-  const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
   Fold_neighbourhood n;
-  std::vector<Index> at(nv, no_vertex);
-  std::vector<char> taken(nf, 0);
-  for(std::size_t v = 0; v < nv; ++v)
-    if(moves[v])
-      for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
-        taken[m.vertex_faces.items[k]] = 1;
-  for(std::size_t f = 0; f < nf; ++f)
-    if(taken[f])
+  for(Index v : moving)
+    for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+      n.face.push_back(m.vertex_faces.items[k]);
+  std::sort(n.face.begin(), n.face.end());
+  n.face.erase(std::unique(n.face.begin(), n.face.end()), n.face.end());
+  for(Index f : n.face)
+  {
+    std::array<Index, 3> t;
+    for(int k = 0; k < 3; ++k)
     {
-      std::array<Index, 3> t;
-      for(int k = 0; k < 3; ++k)
+      const Index v = m.faces[f][k];
+      if(at[v] == no_vertex)
       {
-        const Index v = m.faces[f][k];
-        if(at[v] == no_vertex)
-        {
-          at[v] = Index(n.vertex.size());
-          n.vertex.push_back(v);
-        }
-        t[k] = at[v];
+        at[v] = Index(n.vertex.size());
+        n.vertex.push_back(v);
       }
-      n.face.push_back(Index(f));
-      n.mesh.faces.push_back(t);
+      t[k] = at[v];
     }
+    n.mesh.faces.push_back(t);
+  }
   const std::size_t sv = n.vertex.size();
   n.mesh.points.resize(sv);
   n.mesh.is_fixed.resize(sv);
@@ -527,37 +586,52 @@ inline Fold_neighbourhood fold_neighbourhood(const Flat_mesh& m, const std::vect
       n.mesh.crease_junction[i] = m.crease_junction[n.vertex[i]];
     }
   }
+  for(Index v : n.vertex)
+    at[v] = no_vertex;
   return n;
 }
 
-// The fold sweep of update_vertices, after its iterations, with their settings `u` and origin o.
+// The fold sweep of update_vertices, after its iterations, with their settings `u` and origin o;
+// `area` is scratch of one entry per face. Past the first fold test, the sweep's work is on the
+// folds' neighbourhoods only.
 inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
                         const Vertex_update& u, std::vector<Vec3>& x, const Execution& exec,
-                        const Vec3& o)
+                        const Vec3& o, std::vector<Vec3>& area)
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
-  // the folded faces: of all at first, then of those that the pass before moved and the faces
-  // across their edges (the others and their neighbours kept their places)
-  std::vector<char> folded = folded_at(m, x, {}, exec);
-  for(unsigned sweep = 0; sweep < fold_sweeps; ++sweep)
+  // per face, whether it is folded at the current positions; `area` holds their area normals
+  std::vector<char> folded = folded_faces_at(m, x, area, exec);
+  std::vector<Index> list; // the folded faces, in increasing index
+  for(std::size_t f = 0; f < nf; ++f)
+    if(folded[f])
+      list.push_back(Index(f));
+  // per vertex: whether it moves in this pass; whether it is flat (flat_vertex) at the current
+  // positions: 0 not known, 1 flat, 2 not
+  std::vector<char> moves(nv, 0), flat(nv, 0);
+  std::vector<Index> at(nv, no_vertex), moving, known;
+  for(unsigned sweep = 0; sweep < fold_sweeps && !list.empty(); ++sweep)
   {
-    std::vector<char> moves(nv, 0);
-    bool any = false;
-    for(std::size_t f = 0; f < nf; ++f)
-      if(folded[f])
-      {
-        any = true;
-        for(Index v : m.faces[f])
+    // the moving vertices: those of the folded faces and of the faces around them
+    moving.clear();
+    for(Index f : list)
+      for(Index v : m.faces[f])
+        if(!moves[v])
+        {
           moves[v] = 1;
-      }
-    if(!any)
-      return;
-    std::vector<char> grown(moves); // and the vertices of the faces around them
-    for(const std::array<Index, 3>& t : m.faces)
-      if(moves[t[0]] || moves[t[1]] || moves[t[2]])
-        grown[t[0]] = grown[t[1]] = grown[t[2]] = 1;
-    moves.swap(grown);
-    Fold_neighbourhood n = fold_neighbourhood(m, x, moves);
+          moving.push_back(v);
+        }
+    const std::size_t inner = moving.size();
+    for(std::size_t i = 0; i < inner; ++i)
+      for(Index k = m.vertex_faces.begin(moving[i]); k < m.vertex_faces.end(moving[i]); ++k)
+        for(Index v : m.faces[m.vertex_faces.items[k]])
+          if(!moves[v])
+          {
+            moves[v] = 1;
+            moving.push_back(v);
+          }
+    Fold_neighbourhood n = fold_neighbourhood(m, x, moving, moves, at);
+    for(Index v : moving)
+      moves[v] = 0;
     std::vector<Vec3> targets(n.face.size()), y = n.mesh.points, input;
     for(std::size_t i = 0; i < n.face.size(); ++i)
     {
@@ -570,7 +644,7 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
       {
         const Index g = face_across(m, f, k);
         if(g != no_face && g != many_faces)
-          mean += std::sqrt(squared_length(area_normal(m, x, g))) * normals[g];
+          mean += std::sqrt(squared_length(area[g])) * normals[g];
       }
       if(normalize(mean))
         targets[i] = mean;
@@ -585,41 +659,54 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
       v.input = &input;
     }
     update_vertices_once(n.mesh, targets, v, y, Progress{}, Execution{}, &o);
-    // the faces whose fold test the pass can change: those it moves and those across their edges
-    std::vector<char> near(nf, 0);
-    for(Index f : n.face)
-    {
-      near[f] = 1;
-      for(int k : edge_order)
-      {
-        const Index g = face_across(m, f, k);
-        if(g != no_face && g != many_faces)
-          near[g] = 1;
-      }
-    }
+    // The faces whose fold test the pass can change are those it moves and those across their
+    // edges; `check` holds them and the other faces around its vertices, whose test it does not
+    // change. Every folded face is among those it moves, so after a kept pass every folded face
+    // is in `check`.
     std::vector<Index> check;
-    for(std::size_t f = 0; f < nf; ++f)
-      if(near[f])
-        check.push_back(Index(f));
+    for(Index w : n.vertex)
+      for(Index k = m.vertex_faces.begin(w); k < m.vertex_faces.end(w); ++k)
+        check.push_back(m.vertex_faces.items[k]);
+    std::sort(check.begin(), check.end());
+    check.erase(std::unique(check.begin(), check.end()), check.end());
     // kept only if it leaves fewer folded faces there than it found (on a scanner's slivers the
     // iterations can fold faces of their own)
-    auto count = [&](const std::vector<char>& marked) {
-      std::size_t c = 0;
-      for(Index f : check)
-        c += marked[f] ? 1 : 0;
-      return c;
-    };
-    const std::size_t before = count(folded_at(m, x, check, exec));
+    std::size_t before = 0;
+    for(Index f : check)
+      before += folded[f] ? 1 : 0;
     for(std::size_t i = 0; i < n.vertex.size(); ++i)
       std::swap(x[n.vertex[i]], y[i]);
-    std::vector<char> after = folded_at(m, x, check, exec);
-    if(count(after) >= before)
+    for(Index f : n.face) // the faces with a vertex that moved
+      area[f] = area_normal(m, x, f);
+    auto flat_now = [&](Index w) {
+      if(flat[w] == 0)
+      {
+        flat[w] = flat_vertex(m, area, w) ? 1 : 2;
+        known.push_back(w);
+      }
+      return flat[w] == 1;
+    };
+    std::vector<Index> after;
+    for(Index f : check)
+    {
+      const std::array<Index, 3>& t = m.faces[f];
+      if(!(flat_now(t[0]) && flat_now(t[1]) && flat_now(t[2])) && folded_face(m, area, f))
+        after.push_back(f);
+    }
+    for(Index w : known)
+      flat[w] = 0;
+    known.clear();
+    if(after.size() >= before)
     {
       for(std::size_t i = 0; i < n.vertex.size(); ++i)
         x[n.vertex[i]] = y[i];
       return;
     }
-    folded = std::move(after); // the next pass's
+    for(Index f : check)
+      folded[f] = 0;
+    for(Index f : after)
+      folded[f] = 1;
+    list = std::move(after); // the next pass's
   }
 }
 
@@ -643,9 +730,10 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   Vertex_update v = u;
   if(bounded && !u.input)
     v.input = &start;
-  if(!update_vertices_once(m, normals, v, x, progress, exec, &o))
+  Vertex_update_buffers buffers;
+  if(!update_vertices_once(m, normals, v, x, progress, exec, &o, &buffers))
     return false;
-  sweep_folds(m, normals, v, x, exec, o);
+  sweep_folds(m, normals, v, x, exec, o, buffers.g);
   return true;
 }
 
