@@ -179,6 +179,19 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
   return t;
 }
 
+// Asks for the cache line at p ahead of its use: the iterations gather their faces' records
+// through vertex_faces, an indirection the hardware does not foresee.
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-100k: the
+                                     // tangential iterations' vertex pass 25% faster, 16: 15%)
+
 // What the tangential term's iterations gather per face (see update_vertices): g_j, c_j - o,
 // and for each corner the square of its height over the opposite edge along the target normal,
 // n . 2A / |opposite edge| (+inf for a face folded against its target normal). In one cache line,
@@ -246,14 +259,18 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
   const std::vector<Vec3>& input = u.input ? *u.input : start;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
-  Vertex_update_buffers local;
-  Vertex_update_buffers& buf = buffers ? *buffers : local;
+  // the scratch arrays are local (so that the compiler knows no store through x moves them),
+  // taken from `buffers` and given back on success
+  Vertex_update_buffers buf;
+  if(buffers)
+    std::swap(buf, *buffers);
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
-  std::vector<std::array<double, 7>>& frame = buf.frame;
-  std::vector<std::array<double, 6>>& free = buf.free; // per vertex, with the tangential term: P_v
+  std::vector<std::array<double, 7>> frame = std::move(buf.frame);
+  std::vector<std::array<double, 6>> free = std::move(buf.free); // per vertex, with the
+                                                                 // tangential term: P_v
   resize_large(frame, nv);
-  std::vector<unsigned char>& corner = buf.corner; // per incidence of vertex_faces, with the
-                                                 // tangential term: the vertex's corner in the face
+  // per incidence of vertex_faces, with the tangential term: the vertex's corner in the face
+  std::vector<unsigned char> corner = std::move(buf.corner);
   if(tangential)
   {
     resize_large(free, nv);
@@ -289,12 +306,12 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       for(std::size_t v = begin; v < end; v += free_block)
         free_directions(frame.data() + v, std::min(free_block, end - v), free.data() + v);
   });
-  std::vector<Vec3>& g = buf.g;
-  std::vector<Vec3>& step = buf.step;
-  std::vector<Tangential_face>& tf = buf.tf; // with the tangential term
+  std::vector<Vec3> g = std::move(buf.g), step = std::move(buf.step);
+  std::vector<Tangential_face> tf = std::move(buf.tf); // with the tangential term
+  const Index incidences = Index(m.vertex_faces.items.size()); // for the prefetches
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
   // of each iteration that projects on it (zero for a vertex on no crease line)
-  std::vector<Vec3>& tangent = buf.tangent;
+  std::vector<Vec3> tangent = std::move(buf.tangent);
   if(creases)
     resize_large(tangent, nv);
   auto along_crease = [&](std::size_t v, const Vec3& d) {
@@ -389,6 +406,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             double lowest = HUGE_VAL; // the least squared height of the faces around v
             for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
             {
+              if(k + prefetch_ahead < incidences)
+                prefetch(&tf[m.vertex_faces.items[k + prefetch_ahead]]);
               const Tangential_face& r = tf[m.vertex_faces.items[k]];
               s += r.g;
               sc += r.c;
@@ -430,6 +449,10 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
     if(!progress(double(it + 1) / double(u.iterations)))
       return false;
   }
+  if(buffers)
+    *buffers = Vertex_update_buffers{std::move(frame), std::move(free), std::move(corner),
+                                     std::move(g),     std::move(step), std::move(tangent),
+                                     std::move(tf)};
   return true;
 }
 
