@@ -192,14 +192,15 @@ inline void prefetch(const void* p)
 constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-100k: the
                                      // tangential iterations' vertex pass 25% faster, 16: 15%)
 
-// What the tangential term's iterations gather per face (see update_vertices): g_j, c_j - o,
-// and for each corner the square of its height over the opposite edge along the target normal,
-// n . 2A / |opposite edge| (+inf for a face folded against its target normal). In one cache line,
-// so that each face of a vertex costs one load (the gathers bound these iterations: measured on
-// nefertiti-100k, 3.3 ms an iteration with g_j and the rest in two arrays, 2.5 ms with one).
-struct alignas(64) Tangential_face
+// What the tangential term's iterations gather per face besides g_j (see update_vertices):
+// c_j - o, and for each corner the square of its height over the opposite edge along the target
+// normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal). The
+// gathers bound these iterations; both arrays are prefetched. (Measured on nefertiti-100k: g_j
+// and these in one 64-byte record per face, aligned on cache lines, were as fast and raised the
+// guided method's peak memory from 70 to 92 MB.)
+struct Tangential_face
 {
-  Vec3 g, c;
+  Vec3 c;
   std::array<float, 3> height;
 };
 
@@ -372,16 +373,13 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       {
         const auto& t = m.faces[f];
         const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
-        const Vec3 gf = dot(normals[f], cf) * normals[f];
-        if(!tangential_now)
-          g[f] = gf;
-        else
+        g[f] = dot(normals[f], cf) * normals[f];
+        if(tangential_now)
         {
           // the edges opposite the corners 2, 0 and 1
           const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
           const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
           Tangential_face& r = tf[f];
-          r.g = gf;
           r.c = cf;
           if(f0 > 0)
             r.height = {float(f0 * f0 / squared_length(e1)), float(f0 * f0 / squared_length(e2)),
@@ -407,9 +405,14 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
             {
               if(k + prefetch_ahead < incidences)
-                prefetch(&tf[m.vertex_faces.items[k + prefetch_ahead]]);
-              const Tangential_face& r = tf[m.vertex_faces.items[k]];
-              s += r.g;
+              {
+                const Index ahead = m.vertex_faces.items[k + prefetch_ahead];
+                prefetch(&g[ahead]);
+                prefetch(&tf[ahead]);
+              }
+              const Index f = m.vertex_faces.items[k];
+              const Tangential_face& r = tf[f];
+              s += g[f];
               sc += r.c;
               lowest = std::min(lowest, double(r.height[corner[k]]));
             }
