@@ -189,8 +189,8 @@ inline void prefetch(const void* p)
   (void)p;
 #endif
 }
-constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-100k: the
-                                     // tangential iterations' vertex pass 25% faster, 16: 15%)
+constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-100k, with g_j in
+                                     // the records: their vertex pass 25% faster, 16: 15%)
 
 // What the tangential term's iterations gather per face besides g_j (see update_vertices):
 // c_j - o, and for each corner the square of its height over the opposite edge along the target
