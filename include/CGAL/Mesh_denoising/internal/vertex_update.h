@@ -196,24 +196,12 @@ constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-
 // c_j - o, and for each corner the square of its height over the opposite edge along the target
 // normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal). The
 // gathers bound these iterations; both arrays are prefetched. (Measured on nefertiti-100k: g_j
-// and these in one 64-byte record per face, aligned on cache lines, were as fast and raised the
-// guided method's peak memory from 70 to 92 MB.)
+// and these in one 64-byte record per face, aligned on cache lines, made the guided call 13%
+// faster and raised its peak memory from 70 to 92 MB.)
 struct Tangential_face
 {
   Vec3 c;
   std::array<float, 3> height;
-};
-
-// The scratch arrays of update_vertices_once, kept by update_vertices for the fold sweep, which
-// reuses g for the faces' area normals instead of asking for fresh memory: on the machine of the
-// benchmark pages, a page touched for the first time costs about 11 microseconds (13 MB in 37 ms).
-struct Vertex_update_buffers
-{
-  std::vector<std::array<double, 7>> frame; // per vertex: M_v, then 1/|F(v)|
-  std::vector<std::array<double, 6>> free;  // per vertex, with the tangential term: P_v
-  std::vector<unsigned char> corner;        // per incidence of vertex_faces: v's corner in the face
-  std::vector<Vec3> g, step, tangent;
-  std::vector<Tangential_face> tf;
 };
 
 // update_vertices without the fold sweep (below). Vertex updating of Sun et al. 2007 (Eq. 8
@@ -246,7 +234,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
                                  const Vertex_update& u, std::vector<Vec3>& x,
                                  const Progress& progress, const Execution& exec = {},
                                  const Vec3* origin = nullptr,
-                                 Vertex_update_buffers* buffers = nullptr)
+                                 std::vector<Vec3>* keep_g = nullptr)
 {
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
   if(u.iterations == 0 || nv == 0)
@@ -260,18 +248,12 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
   const std::vector<Vec3>& input = u.input ? *u.input : start;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
-  // the scratch arrays are local (so that the compiler knows no store through x moves them),
-  // taken from `buffers` and given back on success
-  Vertex_update_buffers buf;
-  if(buffers)
-    std::swap(buf, *buffers);
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
-  std::vector<std::array<double, 7>> frame = std::move(buf.frame);
-  std::vector<std::array<double, 6>> free = std::move(buf.free); // per vertex, with the
-                                                                 // tangential term: P_v
+  std::vector<std::array<double, 7>> frame;
+  std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
   resize_large(frame, nv);
-  // per incidence of vertex_faces, with the tangential term: the vertex's corner in the face
-  std::vector<unsigned char> corner = std::move(buf.corner);
+  std::vector<unsigned char> corner; // per incidence of vertex_faces, with the tangential term:
+                                     // the vertex's corner in the face
   if(tangential)
   {
     resize_large(free, nv);
@@ -307,12 +289,16 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       for(std::size_t v = begin; v < end; v += free_block)
         free_directions(frame.data() + v, std::min(free_block, end - v), free.data() + v);
   });
-  std::vector<Vec3> g = std::move(buf.g), step = std::move(buf.step);
-  std::vector<Tangential_face> tf = std::move(buf.tf); // with the tangential term
+  // g is local (so that the compiler knows no store through x moves it) and, with `keep_g`,
+  // handed over on success: the fold sweep reuses it for the faces' area normals instead of
+  // fresh memory (on the machine of the benchmark pages, a page touched for the first time costs
+  // about 11 microseconds: 13 MB in 37 ms)
+  std::vector<Vec3> g, step;
+  std::vector<Tangential_face> tf; // with the tangential term
   const Index incidences = Index(m.vertex_faces.items.size()); // for the prefetches
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
   // of each iteration that projects on it (zero for a vertex on no crease line)
-  std::vector<Vec3> tangent = std::move(buf.tangent);
+  std::vector<Vec3> tangent;
   if(creases)
     resize_large(tangent, nv);
   auto along_crease = [&](std::size_t v, const Vec3& d) {
@@ -452,10 +438,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
     if(!progress(double(it + 1) / double(u.iterations)))
       return false;
   }
-  if(buffers)
-    *buffers = Vertex_update_buffers{std::move(frame), std::move(free), std::move(corner),
-                                     std::move(g),     std::move(step), std::move(tangent),
-                                     std::move(tf)};
+  if(keep_g)
+    keep_g->swap(g);
   return true;
 }
 
@@ -517,6 +501,16 @@ inline bool flat_vertex(const Flat_mesh& m, const std::vector<Vec3>& area, std::
   return true;
 }
 
+// folded_face for a face whose three vertices are not all flat (flat(v): flat_vertex), false
+// for the others.
+template <typename Flat>
+inline bool folded_face(const Flat_mesh& m, const std::vector<Vec3>& area, std::size_t f,
+                        const Flat& flat)
+{
+  const std::array<Index, 3>& t = m.faces[f];
+  return !(flat(t[0]) && flat(t[1]) && flat(t[2])) && folded_face(m, area, f);
+}
+
 // Per face, 1 where it is folded at the positions x, with `area` set to every face's area normal
 // there.
 inline std::vector<char> folded_faces_at(const Flat_mesh& m, const std::vector<Vec3>& x,
@@ -536,8 +530,7 @@ inline std::vector<char> folded_faces_at(const Flat_mesh& m, const std::vector<V
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     for(std::size_t f = begin; f < end; ++f)
     {
-      const std::array<Index, 3>& t = m.faces[f];
-      folded[f] = !(flat[t[0]] && flat[t[1]] && flat[t[2]]) && folded_face(m, area, f);
+      folded[f] = folded_face(m, area, f, [&](Index v) { return flat[v] != 0; });
     }
   });
   return folded;
@@ -714,11 +707,8 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
     };
     std::vector<Index> after;
     for(Index f : check)
-    {
-      const std::array<Index, 3>& t = m.faces[f];
-      if(!(flat_now(t[0]) && flat_now(t[1]) && flat_now(t[2])) && folded_face(m, area, f))
+      if(folded_face(m, area, f, flat_now))
         after.push_back(f);
-    }
     for(Index w : known)
       flat[w] = 0;
     known.clear();
@@ -756,10 +746,10 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   Vertex_update v = u;
   if(bounded && !u.input)
     v.input = &start;
-  Vertex_update_buffers buffers;
-  if(!update_vertices_once(m, normals, v, x, progress, exec, &o, &buffers))
+  std::vector<Vec3> area; // the iterations' g, reused by the sweep
+  if(!update_vertices_once(m, normals, v, x, progress, exec, &o, &area))
     return false;
-  sweep_folds(m, normals, v, x, exec, o, buffers.g);
+  sweep_folds(m, normals, v, x, exec, o, area);
   return true;
 }
 
