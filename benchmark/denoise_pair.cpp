@@ -142,7 +142,8 @@ int main(int argc, char** argv)
                    : d.face_neighborhood == MD::Face_neighborhood::edge ? "edge" : "vertex";
   if(interleave < 0)
     interleave = d.interleave_vertex_updates ? 1 : 0;
-  std::printf("noise level %.4f\n", d.noise_level);
+  std::printf("noise level %.4f, tail %.3f, isolated outliers %.4f\n", d.noise_level, d.noise_tail,
+              d.isolated_outliers);
   std::vector<Kernel::Vector_3> oracle;
   for(auto f : faces(clean))
   {

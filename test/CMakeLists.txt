@@ -9,26 +9,22 @@ function(add_denoising_test_program name)
 endfunction()
 
 # One CTest entry per case, so that a case that needs ../shared is reported as skipped alone.
+# The cases are read from the program's source (its TEST_CASE lines), so that none is left out.
 function(add_denoising_cases program)
-  foreach(case ${ARGN})
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${program}.cpp lines REGEX "^TEST_CASE\\(")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${program}.cpp)
+  foreach(line ${lines})
+    string(REGEX REPLACE "^TEST_CASE\\(([A-Za-z0-9_]+)\\).*" "\\1" case "${line}")
     add_test(NAME ${program}.${case} COMMAND ${program} ${case})
     set_tests_properties(${program}.${case} PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
 endfunction()
 
 add_denoising_test_program(test_denoising)
-add_denoising_cases(test_denoising
-  shipped_fandisk_improves public_pairs_improve open_boundary_and_constrained_vertices_stay
-  lambda_one_returns_input_normals face_area_map_is_used automatic_sigmas zero_iterations_change_nothing cancel_leaves_mesh_unchanged
-  bad_parameters_are_rejected degenerate_and_small_inputs result_scales_with_the_input extreme_widths inversion_guard noise_is_seeded noise_kinds metrics_on_hand_computed_cases exponential_is_accurate fused_range_sum_matches_double_precision
-  patch_guidance_separates_a_fold guidance_none_is_the_plain_filter radius_neighborhood guided_filter_improves oracle_guidance
-  fold_over_is_unfolded scanner_mesh_gains_few_folds maximum_displacement_holds cube_keeps_edges_and_corners
-  cube_with_constrained_edges block_with_true_creases
-  face_range_is_a_region)
+add_denoising_cases(test_denoising)
 
 add_denoising_test_program(test_inputs)
-add_denoising_cases(test_inputs
-  reader_repairs_what_it_can reader_rejects_what_it_cannot_use holes_components_seams_and_pinched_vertices)
+add_denoising_cases(test_inputs)
 
 add_denoising_test_program(test_mesh_types)
 if(MESH_DENOISING_WITH_OPENMESH)
@@ -41,7 +37,7 @@ if(OpenMesh_FOUND)
 else()
   message(STATUS "OpenMesh not found: the mesh-type test covers CGAL meshes only")
 endif()
-add_denoising_cases(test_mesh_types mesh_types_agree parallel_matches_sequential solvers_agree parameter_order_does_not_matter)
+add_denoising_cases(test_mesh_types)
 
 # The command-line tool: exit codes, messages and files.
 if(TARGET bilateral_denoise)

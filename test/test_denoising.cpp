@@ -1581,6 +1581,44 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
     scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
   CHECK(std::abs(MD::estimate_noise_level(scaled) / level - 1) < 1e-9);
   CHECK(MD::estimate_noise_level<CGAL::Parallel_if_available_tag>(noisy) == level);
+  {
+    // the tail and the isolated outliers that choose K: the same at any scale and thread
+    // count; the clean model's sharp edges make a long tail but no isolated outliers, impulses
+    // make isolated outliers
+    const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+    const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
+    const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(noisy);
+    CHECK(std::abs(b.noise_tail / a.noise_tail - 1) < 1e-9 && b.isolated_outliers == a.isolated_outliers);
+    CHECK(c.noise_tail == a.noise_tail && c.isolated_outliers == a.isolated_outliers);
+    CHECK(b.number_of_iterations == a.number_of_iterations);
+    const MD::Automatic_parameters clean = MD::automatic_parameters(truth);
+    Mesh impulsive = truth;
+    MD::add_noise(impulsive, MD::Noise::impulsive, 0.5, 11, 0.1);
+    const MD::Automatic_parameters imp = MD::automatic_parameters(impulsive);
+    std::cout << "  tail / isolated outliers: clean " << clean.noise_tail << " / " << clean.isolated_outliers
+              << ", Gaussian noise " << a.noise_tail << " / " << a.isolated_outliers
+              << ", impulses " << imp.noise_tail << " / " << imp.isolated_outliers << "\n";
+    CHECK(clean.noise_tail > 3 && clean.isolated_outliers < 0.01);
+    CHECK(a.noise_tail > 1 && a.noise_tail < 1.5); // Gaussian residuals: about 1
+    CHECK(imp.isolated_outliers > 1.2 * a.isolated_outliers && imp.noise_tail > 1.5);
+    // impulses get more iterations than their noise level alone would give
+    const auto plain = params::guidance(MD::Guidance::none);
+    const MD::Automatic_parameters ip = MD::automatic_parameters(impulsive, plain);
+    CHECK(ip.number_of_iterations > MD::internal::nearest_on_ladder(34 * std::pow(ip.noise_level, 1.2)));
+    // measured on a sample of the vertices (as on large meshes), and the neighbours of its
+    // outliers: the same for any thread count, and close to the measure on every vertex
+    const auto flat = MD::internal::read_problem(impulsive, MD::internal::Settings(),
+                                                 params::default_values(), false).mesh;
+    const std::size_t nv = flat.number_of_vertices();
+    const MD::internal::Noise_estimate all = MD::internal::estimate_noise(flat, {}, nv);
+    CHECK(all.level == imp.noise_level && all.isolated == imp.isolated_outliers);
+    const MD::internal::Noise_estimate part = MD::internal::estimate_noise(flat, {}, nv / 3);
+    const MD::internal::Noise_estimate part2 = MD::internal::estimate_noise(
+      flat, MD::internal::execution_of<CGAL::Parallel_if_available_tag>(), nv / 3);
+    CHECK(part.level == part2.level && part.tail == part2.tail && part.isolated == part2.isolated);
+    CHECK(std::abs(part.level / all.level - 1) < 0.1 && std::abs(part.tail / all.tail - 1) < 0.1 &&
+          std::abs(part.isolated - all.isolated) < 0.01);
+  }
 
   for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
     for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})

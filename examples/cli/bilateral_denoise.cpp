@@ -101,8 +101,9 @@ void print_help(std::ostream& os)
         "                            given as 'guided' below; 'automatic': patch in the local\n"
         "                            scheme from a noise level v of " << MD::internal::guided_from_noise_level << " on [automatic]\n"
         "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
-        "                            [automatic: from the noise level v (printed), the value\n"
-        "                            of 1 2 3 5 7 10 14 20 30 40 nearest to 19 x S x v^0.8;\n"
+        "                            [automatic: from the noise level v, tail t and isolated\n"
+        "                            outliers i (printed), the value of 1 2 3 5 7 10 14 20 30\n"
+        "                            40 nearest to 34 x S x v^1.2 x t^(1.5 min(1, i/0.04));\n"
         "                            guided: nearest to S x max(3, 30 (v/0.28)^2)]\n"
         "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
         "                            [" << MD::internal::default_vertex_iterations << "; guided, local scheme "
@@ -593,7 +594,9 @@ int run(Options o)
   report_out << std::defaultfloat << std::setprecision(6)
             << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)")
             << (guided ? ", guided by patches" : "") << "\n"
-            << "noise      level " << automatic.noise_level << " mean edge lengths (estimated)\n"
+            << "noise      level " << automatic.noise_level << " mean edge lengths, tail "
+            << automatic.noise_tail << ", isolated outliers " << automatic.isolated_outliers
+            << " (estimated)\n"
             << "parameters guidance=" << (guided ? "patch" : "none")
             << (guidance_automatic ? " (automatic)" : "")
             << " sigma_s=" << sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))

@@ -20,6 +20,12 @@ struct Automatic_parameters
   /// the noise estimate the automatic amount of smoothing comes from, in mean edge lengths
   /// (`estimate_noise_level()`)
   double noise_level = 0;
+  /// the tail of the same residuals: their 90th-percentile scale over their median scale, 1 for
+  /// Gaussian noise, more with impulses or sharp features (`estimate_noise_level()`)
+  double noise_tail = 1;
+  /// the share of the measured vertices that are isolated outliers: far off the surface their
+  /// neighbours describe while those neighbours are not (impulses, not sharp features)
+  double isolated_outliers = 0;
   Scheme scheme = Scheme::local; ///< the normal filter: Scheme I or Scheme II
   Guidance guidance = Guidance::none; ///< `Guidance::none` also with a `guidance_normal_map`
   Face_neighborhood face_neighborhood = Face_neighborhood::vertex; ///< the faces a face is filtered with
@@ -71,10 +77,15 @@ double estimate_noise_level(const TriangleMesh& tm,
 
   Returns every parameter that `denoise_mesh(tm, np)` would use: those `np` gives, and for the
   others the defaults, some of which `denoise_mesh()` chooses from the mesh. From the noise
-  level \f$ \nu \f$ (`estimate_noise_level()`) and the `strength` \f$ s \f$ (default 1):
+  level \f$ \nu \f$ (`estimate_noise_level()`), the tail \f$ \tau \f$ and the share of
+  isolated outliers \f$ i \f$ of the same measurement (`noise_tail`, `isolated_outliers`), and
+  the `strength` \f$ s \f$ (default 1):
   - plain filter: `sigma_s` is 0.4, or 0.6 from \f$ \nu = 0.5 \f$ on;
   - plain filter, Scheme I: `number_of_iterations` is the value of the ladder 1, 2, 3, 5, 7,
-    10, 14, 20, 30, 40 nearest in ratio to \f$ 19\, s\, \nu^{0.8} \f$;
+    10, 14, 20, 30, 40 nearest in ratio to
+    \f$ 34\, s\, \nu^{1.2}\, \tau^{1.5 \min(1,\, i / 0.04)} \f$ (\f$ \tau \f$ within
+    [0.5, 4]): more iterations where the noise has impulses, not where sharp features make the
+    tail;
   - plain filter, Scheme II: \f$ \lambda = 0.0003 / (s \nu^2) \f$, within [0.0003, 0.1];
   - guidance (`Guidance::automatic`, the default): `Guidance::patch` in the local scheme where
     \f$ \nu \ge 0.28 \f$, `Guidance::none` otherwise;
@@ -102,7 +113,11 @@ Automatic_parameters automatic_parameters(const TriangleMesh& tm,
   const auto [s, p] =
     internal::read_resolved(tm, internal::with_guidance(np, guidance), exec, std::move(read));
   Automatic_parameters a;
-  a.noise_level = p.noise_level >= 0 ? p.noise_level : internal::estimate_noise_level(p.mesh, exec);
+  const internal::Noise_estimate n =
+    p.noise.level >= 0 ? p.noise : internal::estimate_noise(p.mesh, exec);
+  a.noise_level = n.level;
+  a.noise_tail = n.tail;
+  a.isolated_outliers = n.isolated;
   a.scheme = s.scheme;
   a.guidance = s.guide == internal::Guide_kind::patch ? Guidance::patch : Guidance::none;
   a.face_neighborhood = s.neighborhood;

@@ -62,93 +62,167 @@ inline bool solve_spd6(std::array<double, 36>& A, std::array<double, 6>& b)
   return true;
 }
 
-// The noise level of `m`, in mean edge lengths: at each free vertex v (not on an open boundary,
-// not constrained) a quadric height field h = a u^2 + b uv + c v^2 + d u + e v + f is fitted by
-// least squares to the other vertices of its 2-ring, in the frame of v's area-weighted normal,
-// and |f| is how far v lies off the surface its neighbours describe; the level is the median
-// of |f| over the vertices, divided by 0.6745 (for Gaussian residuals, the standard deviation).
-// A quadric follows curvature, which a plane would count as noise; the median ignores the few
-// vertices at sharp edges and corners, where no quadric fits. At most `samples` vertices are
-// measured, evenly spaced in the order of `m` (spatial: Flat_mesh). The same for any number of
-// threads, and invariant to scale. 0 if no vertex can be measured.
-inline double estimate_noise_level(const Flat_mesh& m, const Execution& exec = {},
-                                   std::size_t samples = 20000)
+// What the defaults measure of the noise of a mesh (estimate_noise).
+struct Noise_estimate
 {
+  double level = -1;   // nu, in mean edge lengths; -1: not measured
+  double tail = 1;     // tau: the residuals' 90th-percentile scale over their median scale
+  double isolated = 0; // the share of the vertices that are isolated outliers
+};
+
+// How far the free vertex v of `m` lies off the quadric height field h = a u^2 + b uv + c v^2 +
+// d u + e v + f fitted by least squares to the other vertices of its 2-ring, in the frame of
+// v's area-weighted normal: |f|, in units of `mel`. NaN where no fit can be made (a fixed
+// vertex, fewer than 9 neighbours, a degenerate normal or system). `ring` and `met` are scratch:
+// met holds, per vertex, the stamp of the last call whose ring met it; `stamp` must differ from
+// every stamp in it.
+inline double quadric_residual(const Flat_mesh& m, Index v, double mel, std::vector<Index>& ring,
+                               std::vector<std::size_t>& met, std::size_t stamp)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if(m.is_fixed[v])
+    return nan;
+  ring.clear();
+  met[v] = stamp;
+  const auto add = [&ring, &met, stamp](Index u) {
+    if(met[u] != stamp)
+    {
+      met[u] = stamp;
+      ring.push_back(u);
+    }
+  };
+  Vec3 n{};
+  for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+  {
+    const auto& t = m.faces[m.vertex_faces.items[k]];
+    n += cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
+    for(Index u : t)
+      add(u);
+  }
+  const std::size_t one_ring = ring.size();
+  for(std::size_t q = 0; q < one_ring; ++q)
+    for(Index k = m.vertex_faces.begin(ring[q]); k < m.vertex_faces.end(ring[q]); ++k)
+      for(Index u : m.faces[m.vertex_faces.items[k]])
+        add(u);
+  if(ring.size() < 9 || !normalize(n))
+    return nan;
+  Vec3 e1 = cross(n, std::abs(n.x) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0});
+  normalize(e1);
+  const Vec3 e2 = cross(n, e1);
+  std::array<double, 36> A{};
+  std::array<double, 6> b{};
+  for(Index u : ring)
+  {
+    const Vec3 d = (1.0 / mel) * (m.points[u] - m.points[v]);
+    const double x = dot(d, e1), y = dot(d, e2), h = dot(d, n);
+    const double phi[6] = {x * x, x * y, y * y, x, y, 1.0};
+    for(int i = 0; i < 6; ++i)
+    {
+      for(int j = 0; j <= i; ++j)
+        A[6 * i + j] += phi[i] * phi[j];
+      b[i] += phi[i] * h;
+    }
+  }
+  return solve_spd6(A, b) && std::isfinite(b[5]) ? std::abs(b[5]) : nan;
+}
+
+// The noise of `m` from its vertices alone. At each free vertex v (not on an open boundary, not
+// constrained), the residual r_v = quadric_residual: how far v lies off the surface its
+// neighbours describe. A quadric follows curvature, which a plane would count as noise.
+// - level: the median residual over 0.6745 (for Gaussian residuals, the standard deviation);
+//   the median ignores the few vertices at sharp edges and corners, where no quadric fits;
+// - tail: the 90th-percentile residual over 1.645, divided by the level; 1 for Gaussian
+//   residuals, more where some vertices lie far off (impulses, or sharp features);
+// - isolated: the share of the measured vertices whose residual is at least 3 times the
+//   median while their 1-ring neighbours' residuals average under 0.35 times theirs. An impulse
+//   moves one vertex and leaves its neighbours near their surface; a sharp edge or corner
+//   raises the residuals of its neighbours along it as well, so it does not count.
+// At most `samples` vertices are measured, evenly spaced in the order of `m` (spatial:
+// Flat_mesh), and the neighbours of those that are outliers. The same for any number of
+// threads, and invariant to scale. level 0 if no vertex can be measured.
+inline Noise_estimate estimate_noise(const Flat_mesh& m, const Execution& exec = {},
+                                     std::size_t samples = 20000)
+{
+  Noise_estimate e;
+  e.level = 0;
   const std::size_t nv = m.number_of_vertices();
   if(nv == 0 || m.number_of_faces() == 0)
-    return 0;
+    return e;
   double edge_sum = 0;
   for(const auto& t : m.faces)
     for(int k = 0; k < 3; ++k)
       edge_sum += std::sqrt(squared_length(m.points[t[k]] - m.points[t[(k + 1) % 3]]));
   const double mel = edge_sum / double(3 * m.number_of_faces());
   if(!(mel > 0) || !std::isfinite(1.0 / mel))
-    return 0;
+    return e;
   const std::size_t count = std::min(nv, std::max<std::size_t>(samples, 1));
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> residual(count, nan);
+  const auto sample = [count, nv](std::size_t s) { return Index(count == nv ? s : (s * nv) / count); };
+  std::vector<double> residual(count);
   for_blocks(exec, count, [&](std::size_t begin, std::size_t end) {
     std::vector<Index> ring;
-    std::vector<Index> met(nv, Index(nv)); // per vertex: the last sample whose rings met it
+    std::vector<std::size_t> met(nv, 0);
     for(std::size_t s = begin; s < end; ++s)
-    {
-      const Index v = Index(count == nv ? s : (s * nv) / count);
-      if(m.is_fixed[v])
-        continue;
-      // the 1-ring, then the 2-ring, each vertex once
-      ring.clear();
-      met[v] = v;
-      const auto add = [&ring, &met, v](Index u) {
-        if(met[u] != v)
-        {
-          met[u] = v;
-          ring.push_back(u);
-        }
-      };
-      Vec3 n{};
-      for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
-      {
-        const auto& t = m.faces[m.vertex_faces.items[k]];
-        n += cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
-        for(Index u : t)
-          add(u);
-      }
-      const std::size_t one_ring = ring.size();
-      for(std::size_t q = 0; q < one_ring; ++q)
-        for(Index k = m.vertex_faces.begin(ring[q]); k < m.vertex_faces.end(ring[q]); ++k)
-          for(Index u : m.faces[m.vertex_faces.items[k]])
-            add(u);
-      if(ring.size() < 9 || !normalize(n))
-        continue;
-      Vec3 e1 = cross(n, std::abs(n.x) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0});
-      normalize(e1);
-      const Vec3 e2 = cross(n, e1);
-      std::array<double, 36> A{};
-      std::array<double, 6> b{};
-      for(Index u : ring)
-      {
-        const Vec3 d = (1.0 / mel) * (m.points[u] - m.points[v]);
-        const double x = dot(d, e1), y = dot(d, e2), h = dot(d, n);
-        const double phi[6] = {x * x, x * y, y * y, x, y, 1.0};
-        for(int i = 0; i < 6; ++i)
-        {
-          for(int j = 0; j <= i; ++j)
-            A[6 * i + j] += phi[i] * phi[j];
-          b[i] += phi[i] * h;
-        }
-      }
-      if(solve_spd6(A, b) && std::isfinite(b[5]))
-        residual[s] = std::abs(b[5]);
-    }
+      residual[s] = quadric_residual(m, sample(s), mel, ring, met, s + 1);
   });
-  residual.erase(std::remove_if(residual.begin(), residual.end(),
-                                [](double r) { return std::isnan(r); }),
-                 residual.end());
-  if(residual.empty())
-    return 0;
-  auto mid = residual.begin() + residual.size() / 2;
-  std::nth_element(residual.begin(), mid, residual.end());
-  return *mid / 0.6745;
+  std::vector<double> valid;
+  valid.reserve(count);
+  for(double r : residual)
+    if(!std::isnan(r))
+      valid.push_back(r);
+  if(valid.empty())
+    return e;
+  auto mid = valid.begin() + valid.size() / 2;
+  std::nth_element(valid.begin(), mid, valid.end());
+  const double median = *mid;
+  e.level = median / 0.6745;
+  if(!(median > 0))
+    return e;
+  auto high = valid.begin() + std::size_t(0.9 * double(valid.size()));
+  std::nth_element(valid.begin(), high, valid.end());
+  e.tail = (*high / 1.645) / e.level;
+  // the isolated outliers: per block a count, summed in order
+  const std::size_t blocks = (count + 255) / 256;
+  std::vector<std::size_t> isolated(blocks, 0);
+  for_blocks(exec, blocks, [&](std::size_t begin, std::size_t end) {
+    std::vector<Index> ring;
+    std::vector<std::size_t> met(count == nv ? 0 : nv, 0);
+    std::size_t stamp = 0;
+    for(std::size_t b = begin; b < end; ++b)
+      for(std::size_t s = 256 * b; s < std::min(count, 256 * (b + 1)); ++s)
+      {
+        const double r = residual[s];
+        if(std::isnan(r) || r < 3 * median)
+          continue;
+        const Index v = sample(s);
+        double ratio = 0;
+        int n = 0;
+        for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+          for(Index u : m.faces[m.vertex_faces.items[k]])
+          {
+            if(u == v)
+              continue;
+            const double ru = count == nv ? residual[u] : quadric_residual(m, u, mel, ring, met, ++stamp);
+            if(!std::isnan(ru))
+            {
+              ratio += ru / r;
+              ++n;
+            }
+          }
+        if(n > 0 && ratio < 0.35 * n)
+          ++isolated[b];
+      }
+  });
+  std::size_t total = 0;
+  for(std::size_t c : isolated)
+    total += c;
+  e.isolated = double(total) / double(valid.size());
+  return e;
+}
+
+// The noise level of `m`, in mean edge lengths (estimate_noise).
+inline double estimate_noise_level(const Flat_mesh& m, const Execution& exec = {})
+{
+  return estimate_noise(m, exec).level;
 }
 
 // The amount of smoothing the defaults choose from the noise level `nu` (estimate_noise_level)
@@ -159,7 +233,6 @@ constexpr unsigned iteration_ladder[] = {1, 2, 3, 5, 7, 10, 14, 20, 30, 40};
 // sigma_s of the plain filter, when the caller gives none: 0.4, or 0.6 from nu = 0.5 on.
 inline double automatic_sigma_s(double nu) { return nu < 0.5 ? 0.4 : 0.6; }
 
-// Scheme I, plain filter: the value of the ladder nearest (in ratio) to strength * 19 nu^0.8.
 // The value of the ladder nearest (in ratio) to `k`.
 inline unsigned nearest_on_ladder(double k)
 {
@@ -172,9 +245,16 @@ inline unsigned nearest_on_ladder(double k)
   return best;
 }
 
-inline unsigned automatic_normal_iterations(double nu, double strength)
+// Scheme I, plain filter: the value of the ladder nearest (in ratio) to
+// strength * 34 nu^1.2 tau^(1.5 min(1, isolated / 0.04)), tau within [0.5, 4]. The tail counts
+// as far as the outliers are isolated ones (impulses), not sharp features, which want fewer
+// iterations at the same level.
+inline unsigned automatic_normal_iterations(const Noise_estimate& n, double strength)
 {
-  return nearest_on_ladder(strength * 19.0 * std::pow(std::max(nu, 0.0), 0.8));
+  const double tau = std::min(4.0, std::max(0.5, n.tail));
+  const double gate = std::min(1.0, std::max(0.0, n.isolated) / 0.04);
+  return nearest_on_ladder(strength * 34.0 * std::pow(std::max(n.level, 0.0), 1.2) *
+                           std::pow(tau, 1.5 * gate));
 }
 
 // The guided method (patch guidance), Scheme I: the value of the ladder nearest (in ratio) to

@@ -231,7 +231,7 @@ struct Problem
   double sigma_s = 0; // the values used: the caller's, or the automatic ones
   double sigma_c = 0;
   double radius = 0;  // of a radius neighbourhood
-  double noise_level = -1; // estimate_noise_level, where an automatic choice needed it
+  Noise_estimate noise; // estimate_noise, where an automatic choice needed it (level -1: not)
   bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
   Guide_kind guide_kind = Guide_kind::normals;
   std::vector<Vec3> guidance_field; // guidance_normal_map, unit vectors
@@ -346,9 +346,9 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
                   : restricted(face_neighbors(p.mesh, true, exec,
                                               radius && need_sums ? &sums : nullptr, &f.centroids));
   const Edge_adjacent_statistics e = need_sums ? edge_adjacent_statistics(sums) : Edge_adjacent_statistics{};
-  if(!(s.sigma_s > 0) && p.noise_level < 0) // the plain filter's automatic width, from it
-    p.noise_level = estimate_noise_level(p.mesh, exec);
-  p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(p.noise_level);
+  if(!(s.sigma_s > 0) && p.noise.level < 0) // the plain filter's automatic width, from it
+    p.noise = estimate_noise(p.mesh, exec);
+  p.sigma_s = s.sigma_s > 0 ? s.sigma_s : automatic_sigma_s(p.noise.level);
   p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
   if(!(p.sigma_c > 0))
     p.sigma_c = 1; // no two faces share an edge: the spatial term is irrelevant
@@ -402,14 +402,14 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
   if(field_given || choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local) != Scheme::local)
     return Guidance::none;
   read = read_mesh(tm, np, exec);
-  read->noise_level = estimate_noise_level(read->mesh, exec);
-  return read->noise_level >= guided_from_noise_level ? Guidance::patch : Guidance::none;
+  read->noise = estimate_noise(read->mesh, exec);
+  return read->noise.level >= guided_from_noise_level ? Guidance::patch : Guidance::none;
 }
 
 // The amount of smoothing, where the caller did not give it, from the noise level nu of the
-// input (estimate_noise_level, measured once) and the caller's strength s (read_problem has
-// chosen sigma_s already):
-// - plain filter, Scheme I: K = the ladder value nearest to s * 19 nu^0.8;
+// input (estimate_noise, measured once: the level nu, the tail tau and the share of isolated
+// outliers i) and the caller's strength s (read_problem has chosen sigma_s already):
+// - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(1.5 min(1, i / 0.04));
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
 // - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2);
 // - a guidance field given by the caller: K = 30 s rounds (at least 1);
@@ -422,23 +422,23 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
   const bool patch = s.guide == Guide_kind::patch;
   const bool need_nu = (plain && (local ? !s.iterations_given : !s.lambda_given)) ||
                        (patch && local && !s.iterations_given);
-  if(need_nu && p.noise_level < 0)
-    p.noise_level = estimate_noise_level(p.mesh, exec);
+  if(need_nu && p.noise.level < 0)
+    p.noise = estimate_noise(p.mesh, exec);
   if(plain && local)
   {
     if(!s.iterations_given)
-      s.normal_iterations = automatic_normal_iterations(p.noise_level, s.strength);
+      s.normal_iterations = automatic_normal_iterations(p.noise, s.strength);
   }
   else if(plain)
   {
     if(!s.lambda_given)
-      s.lambda = automatic_lambda(p.noise_level, s.strength);
+      s.lambda = automatic_lambda(p.noise.level, s.strength);
   }
   else if(local)
   {
     if(!s.iterations_given)
       s.normal_iterations =
-        patch ? automatic_guided_rounds(p.noise_level, s.strength)
+        patch ? automatic_guided_rounds(p.noise.level, s.strength)
               : std::max(1u, unsigned(std::lround(guided_normal_iterations * s.strength)));
   }
   else if(!s.lambda_given)
