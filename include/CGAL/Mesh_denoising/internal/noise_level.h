@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -187,6 +188,7 @@ inline Noise_estimate estimate_noise(const Flat_mesh& m, const Execution& exec =
     std::vector<Index> ring;
     std::vector<std::size_t> met(count == nv ? 0 : nv, 0);
     std::size_t stamp = 0;
+    std::vector<std::pair<Index, double>> known; // the fan's neighbours measured so far
     for(std::size_t b = begin; b < end; ++b)
       for(std::size_t s = 256 * b; s < std::min(count, 256 * (b + 1)); ++s)
       {
@@ -194,14 +196,30 @@ inline Noise_estimate estimate_noise(const Flat_mesh& m, const Execution& exec =
         if(std::isnan(r) || r < 3 * median)
           continue;
         const Index v = sample(s);
+        // the neighbours over the faces of v's fan, each as often as it appears there (twice
+        // inside the mesh); measured once each where they were not sampled
         double ratio = 0;
         int n = 0;
+        known.clear();
         for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
           for(Index u : m.faces[m.vertex_faces.items[k]])
           {
             if(u == v)
               continue;
-            const double ru = count == nv ? residual[u] : quadric_residual(m, u, mel, ring, met, ++stamp);
+            double ru;
+            if(count == nv)
+              ru = residual[u];
+            else
+            {
+              auto it = std::find_if(known.begin(), known.end(),
+                                     [u](const std::pair<Index, double>& x) { return x.first == u; });
+              if(it == known.end())
+              {
+                known.emplace_back(u, quadric_residual(m, u, mel, ring, met, ++stamp));
+                it = known.end() - 1;
+              }
+              ru = it->second;
+            }
             if(!std::isnan(ru))
             {
               ratio += ru / r;
