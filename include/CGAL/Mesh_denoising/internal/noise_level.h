@@ -78,7 +78,7 @@ struct Noise_estimate
 // met holds, per vertex, the stamp of the last call whose ring met it; `stamp` must differ from
 // every stamp in it.
 inline double quadric_residual(const Flat_mesh& m, Index v, double mel, std::vector<Index>& ring,
-                               std::vector<std::size_t>& met, std::size_t stamp)
+                               std::vector<Index>& met, Index stamp)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if(m.is_fixed[v])
@@ -161,9 +161,9 @@ inline Noise_estimate estimate_noise(const Flat_mesh& m, const Execution& exec =
   std::vector<double> residual(count);
   for_blocks(exec, count, [&](std::size_t begin, std::size_t end) {
     std::vector<Index> ring;
-    std::vector<std::size_t> met(nv, 0);
+    std::vector<Index> met(nv, 0);
     for(std::size_t s = begin; s < end; ++s)
-      residual[s] = quadric_residual(m, sample(s), mel, ring, met, s + 1);
+      residual[s] = quadric_residual(m, sample(s), mel, ring, met, Index(s + 1));
   });
   std::vector<double> valid;
   valid.reserve(count);
@@ -181,59 +181,55 @@ inline Noise_estimate estimate_noise(const Flat_mesh& m, const Execution& exec =
   auto high = valid.begin() + std::size_t(0.9 * double(valid.size()));
   std::nth_element(valid.begin(), high, valid.end());
   e.tail = (*high / 1.645) / e.level;
-  // the isolated outliers: per block a count, summed in order
-  const std::size_t blocks = (count + 255) / 256;
-  std::vector<std::size_t> isolated(blocks, 0);
-  for_blocks(exec, blocks, [&](std::size_t begin, std::size_t end) {
+  // the isolated outliers, counted per piece of the samples (the same for any thread count)
+  const auto isolated = sum_over_pieces(exec, count, [&](std::size_t begin, std::size_t end) {
+    std::array<double, 1> found{};
     std::vector<Index> ring;
-    std::vector<std::size_t> met(count == nv ? 0 : nv, 0);
-    std::size_t stamp = 0;
+    std::vector<Index> met(count == nv ? 0 : nv, 0);
+    Index stamp = 0; // one per neighbour measured: far from wrapping in a piece of samples
     std::vector<std::pair<Index, double>> known; // the fan's neighbours measured so far
-    for(std::size_t b = begin; b < end; ++b)
-      for(std::size_t s = 256 * b; s < std::min(count, 256 * (b + 1)); ++s)
-      {
-        const double r = residual[s];
-        if(std::isnan(r) || r < 3 * median)
-          continue;
-        const Index v = sample(s);
-        // the neighbours over the faces of v's fan, each as often as it appears there (twice
-        // inside the mesh); measured once each where they were not sampled
-        double ratio = 0;
-        int n = 0;
-        known.clear();
-        for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
-          for(Index u : m.faces[m.vertex_faces.items[k]])
+    for(std::size_t s = begin; s < end; ++s)
+    {
+      const double r = residual[s];
+      if(std::isnan(r) || r < 3 * median)
+        continue;
+      const Index v = sample(s);
+      // the neighbours over the faces of v's fan, each as often as it appears there (twice
+      // inside the mesh); measured once each where they were not sampled
+      double ratio = 0;
+      int n = 0;
+      known.clear();
+      for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+        for(Index u : m.faces[m.vertex_faces.items[k]])
+        {
+          if(u == v)
+            continue;
+          double ru;
+          if(count == nv)
+            ru = residual[u];
+          else
           {
-            if(u == v)
-              continue;
-            double ru;
-            if(count == nv)
-              ru = residual[u];
-            else
+            auto it = std::find_if(known.begin(), known.end(),
+                                   [u](const std::pair<Index, double>& x) { return x.first == u; });
+            if(it == known.end())
             {
-              auto it = std::find_if(known.begin(), known.end(),
-                                     [u](const std::pair<Index, double>& x) { return x.first == u; });
-              if(it == known.end())
-              {
-                known.emplace_back(u, quadric_residual(m, u, mel, ring, met, ++stamp));
-                it = known.end() - 1;
-              }
-              ru = it->second;
+              known.emplace_back(u, quadric_residual(m, u, mel, ring, met, ++stamp));
+              it = known.end() - 1;
             }
-            if(!std::isnan(ru))
-            {
-              ratio += ru / r;
-              ++n;
-            }
+            ru = it->second;
           }
-        if(n > 0 && ratio < 0.35 * n)
-          ++isolated[b];
-      }
+          if(!std::isnan(ru))
+          {
+            ratio += ru / r;
+            ++n;
+          }
+        }
+      if(n > 0 && ratio < 0.35 * n)
+        found[0] += 1;
+    }
+    return found;
   });
-  std::size_t total = 0;
-  for(std::size_t c : isolated)
-    total += c;
-  e.isolated = double(total) / double(valid.size());
+  e.isolated = isolated[0] / double(valid.size());
   return e;
 }
 
