@@ -1604,7 +1604,9 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
     // impulses get more iterations than their noise level alone would give
     const auto plain = params::guidance(MD::Guidance::none);
     const MD::Automatic_parameters ip = MD::automatic_parameters(impulsive, plain);
-    CHECK(ip.number_of_iterations > MD::internal::nearest_on_ladder(34 * std::pow(ip.noise_level, 1.2)));
+    MD::internal::Noise_estimate level_alone;
+    level_alone.level = ip.noise_level;
+    CHECK(ip.number_of_iterations > MD::internal::automatic_normal_iterations(level_alone, 1.0));
     // measured on a sample of the vertices (as on large meshes), and the neighbours of its
     // outliers: the same for any thread count, and close to the measure on every vertex
     const auto flat = MD::internal::read_problem(impulsive, MD::internal::Settings(),
