@@ -39,6 +39,8 @@ struct Flat_mesh
   std::vector<char> is_fixed;   // per vertex: on an open boundary, constrained by the caller,
                                 // or with a face outside the region (restrict_to_region)
   Csr vertex_faces;             // vertex -> incident faces, in increasing face index
+  std::vector<unsigned char> vertex_corners; // per entry of vertex_faces: the vertex's corner
+                                             // (0, 1 or 2) in that face
   std::vector<Index> vertex_at; // source vertex index -> flat index
   std::vector<Index> face_at;   // source face index -> flat index
   // The caller's constrained edges (edge_is_constrained_map, read_creases), empty without them.
@@ -250,11 +252,16 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
     }
   });
   resize_large(m.vertex_faces.items, 3 * nf);
+  resize_large(m.vertex_corners, 3 * nf);
   for_blocks(exec, chunks, [&](std::size_t c0, std::size_t c1) {
     for(std::size_t c = c0; c < c1; ++c)
       for(std::size_t f = c * per_chunk; f < std::min(nf, (c + 1) * per_chunk); ++f)
-        for(Index v : m.faces[f])
-          m.vertex_faces.items[count[c][v]++] = Index(f);
+        for(int i = 0; i < 3; ++i)
+        {
+          const Index k = count[c][m.faces[f][i]]++;
+          m.vertex_faces.items[k] = Index(f);
+          m.vertex_corners[k] = static_cast<unsigned char>(i);
+        }
   }, 1);
 
   // A vertex is on an open boundary if one of its edges is; found from the faces' halfedges,

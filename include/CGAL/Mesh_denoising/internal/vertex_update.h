@@ -140,8 +140,11 @@ inline Vec3 crease_tangent(const Flat_mesh& m, const std::vector<Vec3>& x, std::
 
 // The step of the tangential term, as a fraction of the way to the mean of the face centroids;
 // it is taken every second iteration (measured: the same results as half the step every
-// iteration, at two thirds of the extra cost)
+// iteration, at two thirds of the extra cost). Fewer leave more folds: on 19 benchmark cases
+// (the public pairs and eight of the hardest others, three methods each), every third
+// iteration left 18% more folded faces (673 to 808) and every fifth 2.9 times as many.
 constexpr double tangential_step = 1.0;
+constexpr unsigned tangential_every = 2; // the iterations it is taken in: every this many
 
 // The tangential step is cut so that it folds no face around v that is not folded already.
 // Without the cut, a vertex next to a long sliver (scanner meshes bridge gaps with edges of 20
@@ -156,20 +159,37 @@ constexpr double tangential_step = 1.0;
 // no longer than tangential_margin times v's least height f0 / |b - a| over the opposite edges
 // needs no cut. update_vertices checks that first, from heights measured per face (in single
 // precision, well inside the margin), which spares about nine vertices in ten the loop here
-// and its gathers (measured on nefertiti-100k: 10% take it, 1% are cut).
+// and its gathers (measured on nefertiti-100k: 10% take it, 1% are cut); the loop skips the
+// faces the same test clears one by one (from the squared heights in `records`).
 constexpr double tangential_margin = 0.5;
+
+// What the tangential term's iterations gather per face besides g_j (see update_vertices):
+// c_j - o, and for each corner the square of its height over the opposite edge along the target
+// normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal). The
+// gathers bound these iterations; both arrays are prefetched. (Measured on nefertiti-100k: g_j
+// and these in one 64-byte record per face, aligned on cache lines, made the guided call 13%
+// faster and raised its peak memory from 70 to 92 MB.)
+struct Tangential_face
+{
+  Vec3 c;
+  std::array<float, 3> height;
+};
 
 inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& normals,
                                   const std::vector<Vec3>& x,
-                                  const std::vector<unsigned char>& corner, Index v,
+                                  const std::vector<unsigned char>& corner,
+                                  const std::vector<Tangential_face>& records, Index v,
                                   const Vec3& dt)
 {
+  const double clear = squared_length(dt) / (tangential_margin * tangential_margin);
   double t = 1.0;
   for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
   {
     const Index f = m.vertex_faces.items[k];
-    const std::array<Index, 3>& tri = m.faces[f];
     const int i = corner[k];
+    if(clear <= double(records[f].height[i])) // within the margin of this face's height
+      continue;
+    const std::array<Index, 3>& tri = m.faces[f];
     const Vec3 a = x[tri[(i + 1) % 3]] - x[v], b = x[tri[(i + 2) % 3]] - x[v];
     const double f0 = dot(normals[f], cross(a, b));
     const double f1 = dot(normals[f], cross(dt, b - a));
@@ -191,18 +211,6 @@ inline void prefetch(const void* p)
 }
 constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-100k, with g_j in
                                      // the records: their vertex pass 25% faster, 16: 15%)
-
-// What the tangential term's iterations gather per face besides g_j (see update_vertices):
-// c_j - o, and for each corner the square of its height over the opposite edge along the target
-// normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal). The
-// gathers bound these iterations; both arrays are prefetched. (Measured on nefertiti-100k: g_j
-// and these in one 64-byte record per face, aligned on cache lines, made the guided call 13%
-// faster and raised its peak memory from 70 to 92 MB.)
-struct Tangential_face
-{
-  Vec3 c;
-  std::array<float, 3> height;
-};
 
 // update_vertices without the fold sweep (below). Vertex updating of Sun et al. 2007 (Eq. 8
 // there): T Jacobi iterations of
@@ -252,13 +260,9 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   std::vector<std::array<double, 7>> frame;
   std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
   resize_large(frame, nv);
-  std::vector<unsigned char> corner; // per incidence of vertex_faces, with the tangential term:
-                                     // the vertex's corner in the face
+  const std::vector<unsigned char>& corner = m.vertex_corners; // per entry of vertex_faces
   if(tangential)
-  {
     resize_large(free, nv);
-    resize_large(corner, m.vertex_faces.items.size());
-  }
   for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
     for(std::size_t v = begin; v < end; ++v)
     {
@@ -276,12 +280,6 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
         a[6] = 1.0 / double(e - b);
         for(int c = 0; c < 6; ++c)
           a[c] *= a[6];
-        if(tangential)
-          for(Index k = b; k < e; ++k)
-          {
-            const std::array<Index, 3>& t = m.faces[m.vertex_faces.items[k]];
-            corner[k] = t[0] == v ? 0 : t[1] == v ? 1 : 2;
-          }
       }
       frame[v] = a;
     }
@@ -347,7 +345,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   };
   for(unsigned it = 0; it < u.iterations; ++it)
   {
-    const bool tangential_now = tangential && (it % 2 == 1 || u.iterations == 1);
+    const bool tangential_now =
+      tangential && (it % tangential_every == tangential_every - 1 || u.iterations == 1);
     if(slide || (creases && tangential_now)) // the iterations that project on the tangents
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
         for(std::size_t v = begin; v < end; ++v)
@@ -417,7 +416,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             if(squared_length(dt) <= tangential_margin * tangential_margin * lowest)
               d += dt;
             else
-              d += tangential_fraction(m, normals, x, corner, Index(v), dt) * dt;
+              d += tangential_fraction(m, normals, x, corner, tf, Index(v), dt) * dt;
           }
           step[v] = d;
         }
@@ -544,19 +543,37 @@ struct Fold_neighbourhood
   std::vector<Index> vertex, face; // its vertex or face -> the whole mesh's
 };
 
+// The faces around the vertices `vertices`, each once, in the order met; `seen` is scratch of one
+// entry per face of m, 0 on entry and on return.
+inline std::vector<Index> faces_around(const Flat_mesh& m, const std::vector<Index>& vertices,
+                                       std::vector<char>& seen)
+{
+  std::vector<Index> faces;
+  for(Index v : vertices)
+    for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
+    {
+      const Index f = m.vertex_faces.items[k];
+      if(!seen[f])
+      {
+        seen[f] = 1;
+        faces.push_back(f);
+      }
+    }
+  for(Index f : faces)
+    seen[f] = 0;
+  return faces;
+}
+
 // The neighbourhood of the vertices `moving` (marked in `moves`); `at` is scratch of one entry
-// per vertex of m, no_vertex on entry and on return.
+// per vertex of m, no_vertex on entry and on return, and `seen` that of faces_around.
 inline Fold_neighbourhood fold_neighbourhood(const Flat_mesh& m, const std::vector<Vec3>& x,
                                              const std::vector<Index>& moving,
                                              const std::vector<char>& moves,
-                                             std::vector<Index>& at)
+                                             std::vector<Index>& at, std::vector<char>& seen)
 {
   Fold_neighbourhood n;
-  for(Index v : moving)
-    for(Index k = m.vertex_faces.begin(v); k < m.vertex_faces.end(v); ++k)
-      n.face.push_back(m.vertex_faces.items[k]);
+  n.face = faces_around(m, moving, seen);
   std::sort(n.face.begin(), n.face.end());
-  n.face.erase(std::unique(n.face.begin(), n.face.end()), n.face.end());
   for(Index f : n.face)
   {
     std::array<Index, 3> t;
@@ -587,10 +604,15 @@ inline Fold_neighbourhood fold_neighbourhood(const Flat_mesh& m, const std::vect
   for(std::size_t i = 0; i < sv; ++i)
     n.mesh.vertex_faces.offsets[i + 1] += n.mesh.vertex_faces.offsets[i];
   n.mesh.vertex_faces.items.resize(n.mesh.vertex_faces.offsets[sv]);
+  n.mesh.vertex_corners.resize(n.mesh.vertex_faces.offsets[sv]);
   std::vector<Index> fill(n.mesh.vertex_faces.offsets.begin(), n.mesh.vertex_faces.offsets.end() - 1);
   for(std::size_t f = 0; f < n.mesh.faces.size(); ++f) // in increasing face index
-    for(Index v : n.mesh.faces[f])
-      n.mesh.vertex_faces.items[fill[v]++] = Index(f);
+    for(int i = 0; i < 3; ++i)
+    {
+      const Index k = fill[n.mesh.faces[f][i]]++;
+      n.mesh.vertex_faces.items[k] = Index(f);
+      n.mesh.vertex_corners[k] = static_cast<unsigned char>(i);
+    }
   if(!m.crease_line.empty()) // the caller's creases, for the moving vertices
   {
     n.mesh.crease_line.resize(sv);
@@ -620,7 +642,8 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
   const std::size_t nf = m.number_of_faces(), nv = m.number_of_vertices();
   // per face, whether it is folded at the current positions; `area` holds their area normals
   std::vector<char> folded = folded_faces_at(m, x, area, exec);
-  std::vector<Index> list; // the folded faces, in increasing index
+  std::vector<Index> list; // the folded faces (their order changes nothing: the neighbourhood
+                           // is built from its faces in increasing index)
   for(std::size_t f = 0; f < nf; ++f)
     if(folded[f])
       list.push_back(Index(f));
@@ -628,6 +651,7 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
   // positions: 0 not known, 1 flat, 2 not
   std::vector<char> moves(nv, 0), flat(nv, 0);
   std::vector<Index> at(nv, no_vertex), moving, known;
+  std::vector<char> seen(nf, 0); // scratch of faces_around
   for(unsigned sweep = 0; sweep < fold_sweeps && !list.empty(); ++sweep)
   {
     // the moving vertices: those of the folded faces and of the faces around them
@@ -648,7 +672,7 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
             moves[v] = 1;
             moving.push_back(v);
           }
-    Fold_neighbourhood n = fold_neighbourhood(m, x, moving, moves, at);
+    Fold_neighbourhood n = fold_neighbourhood(m, x, moving, moves, at, seen);
     for(Index v : moving)
       moves[v] = 0;
     std::vector<Vec3> targets(n.face.size()), y = n.mesh.points, input;
@@ -682,12 +706,7 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
     // edges; `check` holds them and the other faces around its vertices, whose test it does not
     // change. Every folded face is among those it moves, so after a kept pass every folded face
     // is in `check`.
-    std::vector<Index> check;
-    for(Index w : n.vertex)
-      for(Index k = m.vertex_faces.begin(w); k < m.vertex_faces.end(w); ++k)
-        check.push_back(m.vertex_faces.items[k]);
-    std::sort(check.begin(), check.end());
-    check.erase(std::unique(check.begin(), check.end()), check.end());
+    const std::vector<Index> check = faces_around(m, n.vertex, seen);
     // kept only if it leaves fewer folded faces there than it found (on a scanner's slivers the
     // iterations can fold faces of their own)
     std::size_t before = 0;
