@@ -181,13 +181,14 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
                                   const std::vector<Tangential_face>& records, Index v,
                                   const Vec3& dt)
 {
-  const double clear = squared_length(dt) / (tangential_margin * tangential_margin);
+  const double dt2 = squared_length(dt);
   double t = 1.0;
   for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
   {
     const Index f = m.vertex_faces.items[k];
     const int i = corner[k];
-    if(clear <= double(records[f].height[i])) // within the margin of this face's height
+    // the caller's height test, for this face alone
+    if(dt2 <= tangential_margin * tangential_margin * double(records[f].height[i]))
       continue;
     const std::array<Index, 3>& tri = m.faces[f];
     const Vec3 a = x[tri[(i + 1) % 3]] - x[v], b = x[tri[(i + 2) % 3]] - x[v];
