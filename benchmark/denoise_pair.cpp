@@ -6,7 +6,7 @@
 //                [--neighborhood vertex|edge|radius] [--radius R] [--interleave 0|1]
 //                [--keep-fold-overs] [--write OUT] [--cgal-relaxation N [--cgal-sharp-angle A]]
 //                [--max-displacement X] [--creases true|detected [--crease-angle A]
-//                [--crease-motion along|fit]] [--region half]
+//                [--crease-motion along|fit]] [--region half] [--sigma-c F] [--adaptive-sigma-c]
 //   Without --guidance, the plain filter with the options given; with --guidance patch, the
 //   guided method's defaults for what is not given; automatic: the guidance that the library's
 //   defaults choose for NOISY (then as none or patch); oracle: the clean mesh's normals as the
@@ -17,6 +17,7 @@
 //   (open-boundary vertices constrained; with --cgal-sharp-angle A, the edges whose dihedral
 //   angle exceeds A degrees too, from detect_sharp_edges), the alternative to the fold-over
 //   repair that doc/results.md compares it with.
+//   --sigma-c F: sigma_c of F times the automatic one. --adaptive-sigma-c: adaptive_sigma_c(true).
 //   --max-displacement X: maximum_displacement of X mean edge lengths of NOISY.
 //   --creases: edge_is_constrained_map with the edges whose faces meet at more than A degrees
 //   (45 by default): `true`, on CLEAN, carried over by vertex index; `detected`, by
@@ -82,7 +83,8 @@ int main(int argc, char** argv)
   int K = MD::internal::default_normal_iterations, T = MD::internal::default_vertex_iterations;
   int repeat = 1, interleave = -1; // -1: the default
   std::string guidance = "none", output;
-  double radius = 0, sharp_angle = 0, max_displacement_mel = 0; // the bound in mean edge lengths of NOISY
+  bool adaptive = false;
+  double radius = 0, sigma_c_factor = 0, sharp_angle = 0, max_displacement_mel = 0; // the bound in mean edge lengths of NOISY
   int relaxation = 0;
   bool k_given = false, t_given = false, sigma_given = false, nb_given = false, lambda_given = false;
   double strength = 1, crease_angle = 45;
@@ -97,6 +99,8 @@ int main(int argc, char** argv)
     else if(a == "--normal-iterations") { K = std::atoi(next().c_str()); k_given = true; }
     else if(a == "--guidance") guidance = next();
     else if(a == "--radius") radius = std::atof(next().c_str());
+    else if(a == "--sigma-c") sigma_c_factor = std::atof(next().c_str());
+    else if(a == "--adaptive-sigma-c") adaptive = true;
     else if(a == "--interleave") interleave = std::atoi(next().c_str());
     else if(a == "--vertex-iterations") { T = std::atoi(next().c_str()); t_given = true; }
     else if(a == "--lambda") { lambda = std::atof(next().c_str()); lambda_given = true; }
@@ -230,6 +234,7 @@ int main(int argc, char** argv)
                     .recompute_weights(recompute)
                     .prevent_face_inversions(prevent)
                     .repair_fold_overs(repair)
+                    .adaptive_sigma_c(adaptive)
                     .face_neighborhood(nb)
                     .interleave_vertex_updates(interleave == 1)
                     .guidance(guidance == "patch" ? MD::Guidance::patch : MD::Guidance::none)
@@ -254,11 +259,17 @@ int main(int argc, char** argv)
       else
         bounded(q);
     };
-    auto with_radius = [&](const auto& q) {
-      if(radius > 0)
-        with_creases(q.neighborhood_radius(radius));
+    auto with_sigma_c = [&](const auto& q) {
+      if(sigma_c_factor > 0)
+        with_creases(q.sigma_c(sigma_c_factor * d.sigma_c));
       else
         with_creases(q);
+    };
+    auto with_radius = [&](const auto& q) {
+      if(radius > 0)
+        with_sigma_c(q.neighborhood_radius(radius));
+      else
+        with_sigma_c(q);
     };
     if(guidance == "oracle")
       with_radius(np.guidance_normal_map(CGAL::make_property_map(oracle)));

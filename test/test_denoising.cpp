@@ -1703,3 +1703,115 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
   }
   return 0;
 }
+
+namespace {
+
+// A spherical cap over a disk sampled in rings whose spacing grows with the radius, so that the
+// faces near the rim are some 20 times the size of those near the centre (a hole there).
+Mesh uneven_cap()
+{
+  Mesh m;
+  const int around = 64, rings = 32;
+  const double grow = 1.0 + 2.0 * CGAL_PI / around;
+  std::vector<Mesh::Vertex_index> v;
+  double r = 0.05;
+  for(int k = 0; k < rings; ++k, r *= grow)
+    for(int a = 0; a < around; ++a)
+    {
+      const double t = (2.0 * CGAL_PI * (a + 0.5 * (k % 2))) / around, x = r * std::cos(t),
+                   y = r * std::sin(t);
+      v.push_back(m.add_vertex(Point(x, y, std::sqrt(4.0 - x * x - y * y))));
+    }
+  for(int k = 0; k + 1 < rings; ++k)
+    for(int a = 0; a < around; ++a)
+    {
+      const int b = (a + 1) % around, s = k % 2; // odd rings are turned by half a step
+      const auto p = v[k * around + a], q = v[k * around + b];
+      const auto p1 = v[(k + 1) * around + a], q1 = v[(k + 1) * around + b];
+      if(s == 0)
+      {
+        m.add_face(p, q, p1);
+        m.add_face(q, q1, p1);
+      }
+      else
+      {
+        m.add_face(p, q, q1);
+        m.add_face(p, q1, p1);
+      }
+    }
+  return m;
+}
+
+} // namespace
+
+// adaptive_sigma_c(true): on a mesh whose faces differ much in size, one spatial width barely smooths
+// the large faces (their neighbours lie several widths away); scaling it by the local spacing
+// smooths them as the small ones. On the locally refined cylinder of the shared data at 0.1 mel
+// of Gaussian noise, Scheme I's defaults measured 0.0484 mel with one width and 0.0341 adaptive
+// (doc/results.md, "Adaptive sigma_c"); checked below, both schemes below 0.8 times. Here, on a
+// cap whose faces grow 20-fold towards the rim, the contract: a given width is scaled the same,
+// off by default, and a radius neighbourhood keeps one width.
+TEST_CASE(adaptive_sigma_c_follows_the_spacing)
+{
+  const Mesh cap = uneven_cap();
+  CHECK(CGAL::is_valid_polygon_mesh(cap) && num_faces(cap) == 2 * 64 * 31);
+  Mesh noisy = cap;
+  MD::add_gaussian_noise(noisy, 0.2, 3);
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+  {
+    const auto np = params::scheme(scheme).guidance(MD::Guidance::none);
+    Mesh adaptive = noisy, uniform = noisy, given = noisy;
+    CHECK(MD::denoise_mesh(adaptive, np.adaptive_sigma_c(true)));
+    CHECK(MD::denoise_mesh(uniform, np)); // off by default
+    CHECK(!MD::automatic_parameters(noisy, np).adaptive_sigma_c);
+    const MD::Automatic_parameters a = MD::automatic_parameters(noisy, np.adaptive_sigma_c(true));
+    CHECK(a.adaptive_sigma_c && a.sigma_c == MD::automatic_sigmas(noisy).sigma_c);
+    CHECK(MD::denoise_mesh(given, np.adaptive_sigma_c(true).sigma_c(a.sigma_c)));
+    bool same = true, differ = false;
+    for(auto v : vertices(noisy))
+    {
+      same = same && given.point(v) == adaptive.point(v);
+      differ = differ || uniform.point(v) != adaptive.point(v);
+    }
+    CHECK(same && differ);
+    CHECK(all_finite(adaptive));
+    CHECK(errors(adaptive, cap).ev < 0.6 * errors(noisy, cap).ev);
+  }
+  // a radius neighbourhood keeps one width: the switch changes nothing there
+  const auto radius = params::face_neighborhood(MD::Face_neighborhood::radius).guidance(MD::Guidance::none);
+  Mesh r1 = noisy, r2 = noisy;
+  CHECK(MD::denoise_mesh(r1, radius));
+  CHECK(MD::denoise_mesh(r2, radius.adaptive_sigma_c(true)));
+  CHECK(!MD::automatic_parameters(noisy, radius.adaptive_sigma_c(true)).adaptive_sigma_c);
+  bool same = true;
+  for(auto v : vertices(noisy))
+    same = same && r1.point(v) == r2.point(v);
+  CHECK(same);
+  return 0;
+}
+
+TEST_CASE(adaptive_sigma_c_on_a_refined_cylinder)
+{
+  if(!std::filesystem::exists(shared + "/clean/cylinder-refined.off"))
+  {
+    std::cout << "  skipped: " << shared << "/clean/cylinder-refined.off is not there" << std::endl;
+    return test::skipped;
+  }
+  const Mesh truth = load(shared + "/clean/cylinder-refined.off");
+  Mesh refined = truth;
+  MD::add_gaussian_noise(refined, 0.1, 13);
+  for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+  {
+    const auto np = params::scheme(scheme).guidance(MD::Guidance::none);
+    Mesh adaptive = refined, uniform = refined;
+    CHECK(MD::denoise_mesh(adaptive, np.adaptive_sigma_c(true)));
+    CHECK(MD::denoise_mesh(uniform, np));
+    const double ea = errors(adaptive, truth).ev, eu = errors(uniform, truth).ev;
+    std::cout << std::setprecision(4) << "  refined cylinder, "
+              << (scheme == MD::Scheme::local ? "local " : "global") << ": E_v/mel "
+              << errors(refined, truth).ev << " -> " << eu << " with one width, " << ea
+              << " adaptive" << std::endl;
+    CHECK(ea < 0.8 * eu);
+  }
+  return 0;
+}

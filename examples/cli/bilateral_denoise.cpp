@@ -61,6 +61,7 @@ struct Options
   std::optional<bool> interleave;
   bool recompute_weights = MD::internal::default_recompute_weights;
   bool repair_fold_overs = MD::internal::default_repair_fold_overs;
+  bool adaptive_sigma_c = MD::internal::default_adaptive_sigma_c;
   // --max-displacement: the bound, in mesh units or (in_mel) in mean edge lengths of the input
   std::optional<double> max_displacement;
   bool max_displacement_in_mel = false;
@@ -93,6 +94,10 @@ void print_help(std::ostream& os)
      << MD::internal::guided_sigma_s << "]\n"
         "  --sigma-c C               spatial width, in mesh units, > 0\n"
         "                            [automatic: mean centroid distance of edge-adjacent faces]\n"
+        "  --adaptive-sigma-c        each face's spatial width is sigma_c times its local\n"
+        "                            spacing (its mean centroid distance to its neighbours\n"
+        "                            against the mesh's; not with a radius neighbourhood), for\n"
+        "                            meshes whose faces differ much in size [off: one width]\n"
         "  --guidance none|patch|automatic\n"
         "                            range term on the normals (the bilateral filter of\n"
         "                            Zheng et al.) or on a patch guidance (guided filtering,\n"
@@ -223,6 +228,7 @@ auto parameters_of(const Options& o, const Resolved& r, double sigma_s, double s
     .recompute_weights(o.recompute_weights)
     .interleave_vertex_updates(r.interleave)
     .repair_fold_overs(o.repair_fold_overs)
+    .adaptive_sigma_c(o.adaptive_sigma_c)
     .lambda(o.lambda.value_or(MD::internal::default_lambda)); // unset only when the options are checked
 }
 
@@ -270,6 +276,7 @@ std::optional<Options> parse(int argc, char** argv)
     else if(a == "--recompute-weights") o.recompute_weights = true;
     else if(a == "--fixed-weights") o.recompute_weights = false;
     else if(a == "--keep-fold-overs") o.repair_fold_overs = false;
+    else if(a == "--adaptive-sigma-c") o.adaptive_sigma_c = true;
     else if(a == "--creases")
     {
       const std::string v = value();
@@ -601,6 +608,7 @@ int run(Options o)
             << (guidance_automatic ? " (automatic)" : "")
             << " sigma_s=" << sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))
             << " sigma_c=" << sigma_c << (o.sigma_c ? "" : " (automatic)")
+            << (o.adaptive_sigma_c && !radius && sigma_c > 0 ? " scaled by the local spacing" : "")
             << " neighborhood=" << name_of(r.neighborhood);
   if(radius)
     report_out << " radius=" << radius_used << (o.radius ? "" : " (automatic)");

@@ -31,7 +31,10 @@ struct Automatic_parameters
   Face_neighborhood face_neighborhood = Face_neighborhood::vertex; ///< the faces a face is filtered with
   double neighborhood_radius = 0; ///< of `Face_neighborhood::radius`; 0 for the others
   double sigma_s = 0; ///< the range width, on normal (or guidance) differences
-  double sigma_c = 0; ///< the spatial width, in mesh units
+  double sigma_c = 0; ///< the spatial width, in mesh units: its mean over the faces if adaptive
+  /// whether the spatial width of each face is `sigma_c` scaled by the local face spacing
+  /// (`adaptive_sigma_c`): not with a radius neighbourhood, which is one size everywhere
+  bool adaptive_sigma_c = false;
   unsigned number_of_iterations = 0; ///< Scheme I: normal iterations, or rounds if interleaved
   double lambda = 0;                 ///< Scheme II: the weight of the data term
   unsigned number_of_vertex_iterations = 0; ///< vertex iterations (per round, if interleaved)
@@ -124,6 +127,7 @@ Automatic_parameters automatic_parameters(const TriangleMesh& tm,
   a.neighborhood_radius = s.neighborhood == Face_neighborhood::radius ? p.radius : 0.0;
   a.sigma_s = p.sigma_s;
   a.sigma_c = p.sigma_c;
+  a.adaptive_sigma_c = !p.field.spacing.empty();
   a.number_of_iterations = s.normal_iterations;
   a.lambda = s.lambda;
   a.number_of_vertex_iterations = s.vertex_iterations;

@@ -47,7 +47,8 @@ struct Automatic_sigmas
   /// suite (doc/results.md, "Automatic parameters").
   double sigma_s = 0;
   /// \f$ \sigma_c \f$: the mean distance between the centroids of the pairs of faces sharing
-  /// an edge (Zheng et al., Sec. 3); 0 if no two faces share an edge.
+  /// an edge (Zheng et al., Sec. 3); 0 if no two faces share an edge. With `adaptive_sigma_c`,
+  /// each face's width is this times its local face spacing.
   double sigma_c = 0;
 };
 
@@ -124,6 +125,17 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
                             (Eq. 5), in the units of the mesh}
       \cgalParamType{`double`, positive}
       \cgalParamDefault{`automatic_sigmas(tm).sigma_c`}
+    \cgalParamNEnd
+    \cgalParamNBegin{adaptive_sigma_c}
+      \cgalParamDescription{if `true`, the spatial width of face \f$ i \f$ is \f$ \sigma_c \f$ times
+                            its local face spacing: the mean distance from its centroid to those of
+                            its neighbours, over the mean of that over all faces, averaged over the
+                            face and its neighbours. It is near 1 on an evenly sampled mesh. On a
+                            mesh whose faces differ much in size, one width smooths the small faces
+                            far more than the large ones. If `false`, one width for every face, as
+                            in the paper. A radius neighbourhood keeps one width.}
+      \cgalParamType{Boolean}
+      \cgalParamDefault{`false`}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_iterations}
       \cgalParamDescription{number \f$ K \f$ of normal iterations}

@@ -62,6 +62,7 @@ namespace internal_np {
 #define CGAL_MESH_DENOISING_PARAMETER_LIST(X)                                  \
   X(sigma_s_t, sigma_s, sigma_s)                                               \
   X(sigma_c_t, sigma_c, sigma_c)                                               \
+  X(adaptive_sigma_c_t, adaptive_sigma_c, adaptive_sigma_c)                    \
   X(lambda_t, lambda, lambda)                                                  \
   X(face_neighborhood_t, face_neighborhood, face_neighborhood)                 \
   X(number_of_vertex_iterations_t, number_of_vertex_iterations,                \

@@ -25,7 +25,70 @@ struct Normal_field
   std::vector<Vec3> normals;  // input unit normals (zero for a degenerate face)
   std::vector<Vec3> centroids;
   std::vector<double> areas;  // sampling weights zeta_ij = S_j
+  // The automatic spatial width follows the local face spacing: row i's sigma_c is
+  // sigma_c * spacing[i] (local_spacing); empty: one width for every row.
+  std::vector<double> spacing;
 };
+
+// 1 / (2 sigma_c^2) of row i, from the global 1 / (2 sigma_c^2), kept below 1e30 (a zero distance
+// keeps its weight 1).
+inline double row_spatial_scale(const Normal_field& field, std::size_t i, double inv)
+{
+  if(field.spacing.empty())
+    return inv;
+  const double s = field.spacing[i];
+  return std::min(1e30, inv / (s * s));
+}
+
+// The local face spacing of each face against the mesh's: the mean centroid distance from the face
+// to its neighbours in `rows`, over the mean of that over the faces that have neighbours, then
+// averaged over the face and its neighbours, so that one face's neighbourhood does not
+// change it alone. Near 1 on an even mesh; 1 for a face without neighbours, or where every
+// distance is zero. The mean is summed in face order, so that it does not depend on the number
+// of threads.
+inline std::vector<double> local_spacing(const Csr& rows, const std::vector<Vec3>& centroids,
+                                         const Execution& exec = {})
+{
+  const std::size_t n = rows.rows();
+  std::vector<double> mean_distance(n, 0.0), spacing(n, 1.0);
+  for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i)
+    {
+      double d = 0;
+      for(Index k = rows.begin(i); k < rows.end(i); ++k)
+        d += std::sqrt(squared_length(centroids[i] - centroids[rows.items[k]]));
+      if(rows.end(i) > rows.begin(i))
+        mean_distance[i] = d / double(rows.end(i) - rows.begin(i));
+    }
+  });
+  double total = 0;
+  std::size_t counted = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    if(rows.end(i) > rows.begin(i))
+    {
+      total += mean_distance[i];
+      ++counted;
+    }
+  if(!(total > 0) || !std::isfinite(total))
+    return spacing;
+  const double mean = total / double(counted);
+  std::vector<double> ratio(n, 1.0);
+  for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i)
+      if(mean_distance[i] > 0)
+        ratio[i] = mean_distance[i] / mean;
+  });
+  for_blocks(exec, n, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i)
+    {
+      double sum = ratio[i];
+      for(Index k = rows.begin(i); k < rows.end(i); ++k)
+        sum += ratio[rows.items[k]];
+      spacing[i] = sum / double(1 + rows.end(i) - rows.begin(i));
+    }
+  });
+  return spacing;
+}
 
 // The local scheme keeps its weights in single precision, as precise as the exponentials they come
 // from, so that an iteration streams fewer bytes.
@@ -73,7 +136,8 @@ inline std::vector<Local_weight> spatial_weights(const Normal_field& field, doub
   return area_weighted_exponentials<Local_weight>(
     field,
     [&](std::size_t i, Index j) {
-      return -squared_length(field.centroids[i] - field.centroids[j]) * inv;
+      return -squared_length(field.centroids[i] - field.centroids[j]) *
+             row_spatial_scale(field, i, inv);
     },
     exec);
 }
@@ -90,7 +154,8 @@ std::vector<T> input_weights(const Normal_field& field, const std::vector<Vec3>&
   return area_weighted_exponentials<T>(
     field,
     [&](std::size_t i, Index j) {
-      return -(squared_length(field.centroids[i] - field.centroids[j]) * inv_c +
+      return -(squared_length(field.centroids[i] - field.centroids[j]) *
+                 row_spatial_scale(field, i, inv_c) +
                squared_length(range[i] - range[j]) * inv_s);
     },
     exec);
@@ -212,11 +277,13 @@ struct Round_arrays
 // One iteration of the filter on the mesh with positions `x`, for a round of the interleaved
 // schedule: the normals, centroids and areas (the caller's `given_areas` if not null) of the
 // moved mesh, its guidance, then n_i <- normalize(sum_j S_j W_c W_s(|g_i - g_j|) n_j) with the
-// whole weights measured on the spot (fused_bilateral_sum), all in single precision; the
+// whole weights measured on the spot (fused_bilateral_sum), all in single precision (W_c of width
+// sigma_c * spacing[i] in row i, sigma_c in every row if `spacing` is empty); the
 // centroids as offsets from `origin`. A face whose weights sum to zero keeps its normal. The
 // result, normalised again in double precision, goes to `out`.
 inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const Csr& nb,
-                         const Guide& guide, double sigma_s, double sigma_c, const Vec3& origin,
+                         const Guide& guide, double sigma_s, double sigma_c,
+                         const std::vector<double>& spacing, const Vec3& origin,
                          const std::vector<double>* given_areas, Round_arrays& r,
                          std::vector<Vec3>& out, const Execution& exec)
 {
@@ -252,16 +319,19 @@ inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const C
     g = &r.given;
   }
   // where 1 / 2 sigma^2 leaves the float range, any weight but that of an equal vector vanishes
-  const float scale_c = float(-std::min(1e30, 1.0 / (2.0 * sigma_c * sigma_c)));
+  const double inv_c = std::min(1e30, 1.0 / (2.0 * sigma_c * sigma_c));
+  const float scale_c = float(-inv_c);
   const float scale_s = float(-std::min(1e30, 1.0 / (2.0 * sigma_s * sigma_s)));
   if(out.size() != nf)
     resize_large(out, nf);
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i)
     {
+      const float row_scale_c =
+        spacing.empty() ? scale_c : float(-std::min(1e30, inv_c / (spacing[i] * spacing[i])));
       const Float4 sum = fused_bilateral_sum(r.centroids.data(), g->data(), r.normals.data(),
                                              r.areas.data(), nb.items.data(), nb.begin(i),
-                                             nb.end(i), i, scale_c, scale_s);
+                                             nb.end(i), i, row_scale_c, scale_s);
       Vec3 v = to_vec3(sum);
       if(!normalize(v))
       {

@@ -66,8 +66,8 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
       if(fused)
       {
         // one iteration, its whole weights measured on the moved mesh at once
-        filter_round(p.mesh, x, field.neighbors, guide, p.sigma_s, p.sigma_c, origin,
-                     p.given_areas ? &field.areas : nullptr, round, normals, exec);
+        filter_round(p.mesh, x, field.neighbors, guide, p.sigma_s, p.sigma_c, field.spacing,
+                     origin, p.given_areas ? &field.areas : nullptr, round, normals, exec);
         if(!filter_progress(1.0))
           return false;
       }

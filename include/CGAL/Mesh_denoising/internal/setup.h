@@ -78,6 +78,7 @@ constexpr Face_neighborhood default_neighborhood = Face_neighborhood::vertex;
 constexpr bool default_recompute_weights = true;
 constexpr bool default_prevent_face_inversions = false;
 constexpr bool default_repair_fold_overs = true;
+constexpr bool default_adaptive_sigma_c = false;
 constexpr unsigned max_iterations = 100000;
 // The guided method's own defaults (Zhang et al. 2015), measured with the benchmark suite on the
 // public pairs (doc/results.md): a radius neighbourhood of 2 sigma-bar, sigma_s 0.28 on the
@@ -96,6 +97,7 @@ struct Settings
 {
   double sigma_s = 0; // 0: automatic
   double sigma_c = 0; // 0: automatic
+  bool adaptive_sigma_c = default_adaptive_sigma_c; // sigma_c scaled by the local face spacing
   double lambda = default_lambda;
   Face_neighborhood neighborhood = default_neighborhood;
   unsigned normal_iterations = default_normal_iterations;
@@ -159,6 +161,8 @@ Settings read_settings(const NamedParameters& np)
   s.scheme = choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local);
   s.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_s), guided ? guided_sigma_s : 0.0);
   s.sigma_c = choose_parameter(get_parameter(np, internal_np::sigma_c), 0.0);
+  s.adaptive_sigma_c = choose_parameter(get_parameter(np, internal_np::adaptive_sigma_c),
+                                        default_adaptive_sigma_c);
   s.lambda = choose_parameter(get_parameter(np, internal_np::lambda), default_lambda);
   s.neighborhood = choose_parameter(get_parameter(np, internal_np::face_neighborhood),
                                     guided ? Face_neighborhood::radius : default_neighborhood);
@@ -352,6 +356,10 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
   p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
   if(!(p.sigma_c > 0))
     p.sigma_c = 1; // no two faces share an edge: the spatial term is irrelevant
+  // sigma_c follows the local face spacing (adaptive_sigma_c); a radius neighbourhood is one size
+  // everywhere, and its width stays one too
+  else if(s.adaptive_sigma_c && !radius)
+    f.spacing = local_spacing(f.neighbors, f.centroids, exec);
   if(radius)
   {
     p.radius = s.neighborhood_radius > 0 ? s.neighborhood_radius
