@@ -46,6 +46,17 @@ Mesh load(const std::string& path)
   return m;
 }
 
+// the same vertices at bit-identical positions
+bool same_points(const Mesh& a, const Mesh& b)
+{
+  if(num_vertices(a) != num_vertices(b))
+    return false;
+  for(auto v : vertices(a))
+    if(a.point(v) != b.point(v))
+      return false;
+  return true;
+}
+
 bool all_finite(const Mesh& m)
 {
   for(auto v : vertices(m))
@@ -274,10 +285,7 @@ TEST_CASE(automatic_sigmas)
   Mesh r1 = mild, r2 = mild;
   CHECK(MD::denoise_mesh(r1));
   CHECK(MD::denoise_mesh(r2, params::sigma_s(a.sigma_s).sigma_c(a.sigma_c)));
-  bool same = true;
-  for(auto v : vertices(r1))
-    same = same && r1.point(v) == r2.point(v);
-  CHECK(same);
+  CHECK(same_points(r1, r2));
   return 0;
 }
 
@@ -286,10 +294,7 @@ TEST_CASE(zero_iterations_change_nothing)
   const Mesh m = load(shipped + "/fandisk_noisy.off");
   Mesh r = m;
   CHECK(MD::denoise_mesh(r, params::number_of_iterations(0).number_of_vertex_iterations(0)));
-  bool same = true;
-  for(auto v : vertices(m))
-    same = same && (m.point(v) == r.point(v));
-  CHECK(same);
+  CHECK(same_points(m, r));
   return 0;
 }
 
@@ -314,10 +319,7 @@ TEST_CASE(cancel_leaves_mesh_unchanged)
       CHECK(!MD::denoise_mesh(r, params::callback(cb).scheme(scheme).guidance(guidance)));
       CHECK(calls > 0);
       CHECK(monotone);
-      bool same = true;
-      for(auto v : vertices(m))
-        same = same && (m.point(v) == r.point(v));
-      CHECK(same);
+      CHECK(same_points(m, r));
     }
     // a callback that never cancels reaches 1
     Mesh r = m;
@@ -374,10 +376,7 @@ TEST_CASE(bad_parameters_are_rejected)
     CHECK_THROWS(MD::filter_face_normals_global(m, normals, params::guidance_normal_map(g)), std::invalid_argument);
     m.remove_property_map(g);
   }
-  bool same = true;
-  for(auto v : vertices(m))
-    same = same && (m.point(v) == before.point(v));
-  CHECK(same);
+  CHECK(same_points(m, before));
 
   // a quad is not a triangle
   Mesh quad;
@@ -410,10 +409,7 @@ TEST_CASE(degenerate_and_small_inputs)
     one.add_face(one.add_vertex(Point(0, 0, 0)), one.add_vertex(Point(1, 0, 0)), one.add_vertex(Point(0, 1, 0)));
     const Mesh one_before = one;
     CHECK(MD::denoise_mesh(one, params::scheme(scheme)));
-    bool same = true;
-    for(auto v : vertices(one))
-      same = same && one.point(v) == one_before.point(v);
-    CHECK(same);
+    CHECK(same_points(one, one_before));
 
     // zero-area and needle faces, and an isolated vertex, in a noisy mesh: no NaN anywhere
     Mesh m = load(shipped + "/fandisk_noisy.off");
@@ -1383,10 +1379,7 @@ TEST_CASE(cube_with_constrained_edges)
     Mesh a = noisy, b = noisy;
     CHECK(MD::denoise_mesh(a));
     CHECK(MD::denoise_mesh(b, params::edge_is_constrained_map(none)));
-    bool same = true;
-    for(auto v : vertices(a))
-      same = same && a.point(v) == b.point(v);
-    CHECK(same);
+    CHECK(same_points(a, b));
   }
   return 0;
 }
@@ -1556,10 +1549,7 @@ TEST_CASE(face_range_is_a_region)
     std::vector<Mesh::Face_index> stranger{*std::prev(faces(bigger).end())};
     Mesh m = noisy;
     CHECK_THROWS(MD::denoise_mesh(stranger, m), std::invalid_argument);
-    bool same = true;
-    for(auto v : vertices(m))
-      same = same && m.point(v) == noisy.point(v);
-    CHECK(same);
+    CHECK(same_points(m, noisy));
   }
   return 0;
 }
@@ -1679,10 +1669,7 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
     Mesh automatic = *input, by_hand = *input;
     CHECK(MD::denoise_mesh(automatic));
     CHECK(MD::denoise_mesh(by_hand, params::guidance(a.guidance)));
-    bool same = true;
-    for(auto v : vertices(automatic))
-      same = same && automatic.point(v) == by_hand.point(v);
-    CHECK(same);
+    CHECK(same_points(automatic, by_hand));
     CHECK(errors(automatic, truth).ev < 0.6 * errors(*input, truth).ev);
   }
   CHECK(MD::automatic_parameters(noisy).noise_level < 0.28);
@@ -1767,13 +1754,7 @@ TEST_CASE(adaptive_sigma_c_follows_the_spacing)
     const MD::Automatic_parameters a = MD::automatic_parameters(noisy, np.adaptive_sigma_c(true));
     CHECK(a.adaptive_sigma_c && a.sigma_c == MD::automatic_sigmas(noisy).sigma_c);
     CHECK(MD::denoise_mesh(given, np.adaptive_sigma_c(true).sigma_c(a.sigma_c)));
-    bool same = true, differ = false;
-    for(auto v : vertices(noisy))
-    {
-      same = same && given.point(v) == adaptive.point(v);
-      differ = differ || uniform.point(v) != adaptive.point(v);
-    }
-    CHECK(same && differ);
+    CHECK(same_points(given, adaptive) && !same_points(uniform, adaptive));
     CHECK(all_finite(adaptive));
     CHECK(errors(adaptive, cap).ev < 0.6 * errors(noisy, cap).ev);
   }
@@ -1783,10 +1764,7 @@ TEST_CASE(adaptive_sigma_c_follows_the_spacing)
   CHECK(MD::denoise_mesh(r1, radius));
   CHECK(MD::denoise_mesh(r2, radius.adaptive_sigma_c(true)));
   CHECK(!MD::automatic_parameters(noisy, radius.adaptive_sigma_c(true)).adaptive_sigma_c);
-  bool same = true;
-  for(auto v : vertices(noisy))
-    same = same && r1.point(v) == r2.point(v);
-  CHECK(same);
+  CHECK(same_points(r1, r2));
   return 0;
 }
 
