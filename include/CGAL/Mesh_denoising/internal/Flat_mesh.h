@@ -142,6 +142,59 @@ inline void sort_spatially(Flat_mesh& m, std::vector<unsigned char>& border, con
   border.swap(bits);
 }
 
+// vertex -> faces of `m` with each entry's corner (vertex_faces, vertex_corners), by counting
+// sort so that each row is ordered by face index: the faces cut into one run per thread, each
+// counted and then placed behind the runs before it (the rows are the same for any number of
+// runs, and one run without `exec`).
+inline void build_vertex_faces(Flat_mesh& m, const Execution& exec = {})
+{
+  const std::size_t nf = m.faces.size(), nv = m.points.size();
+  const std::size_t chunks = std::min<std::size_t>(thread_count(exec), 16),
+                    per_chunk = (nf + chunks - 1) / chunks;
+  std::vector<std::vector<Index>> count(chunks);
+  for_blocks(exec, chunks, [&](std::size_t c0, std::size_t c1) {
+    for(std::size_t c = c0; c < c1; ++c)
+    {
+      count[c].assign(nv, 0);
+      for(std::size_t f = c * per_chunk; f < std::min(nf, (c + 1) * per_chunk); ++f)
+        for(Index v : m.faces[f])
+          ++count[c][v];
+    }
+  }, 1);
+  resize_large(m.vertex_faces.offsets, nv + 1, Index(0));
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    Index total = 0;
+    for(std::size_t c = 0; c < chunks; ++c)
+      total += count[c][v];
+    m.vertex_faces.offsets[v + 1] = m.vertex_faces.offsets[v] + total;
+  }
+  for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t v = begin; v < end; ++v)
+    {
+      Index at = m.vertex_faces.offsets[v]; // count[c][v] becomes where run c writes row v
+      for(std::size_t c = 0; c < chunks; ++c)
+      {
+        const Index k = count[c][v];
+        count[c][v] = at;
+        at += k;
+      }
+    }
+  });
+  resize_large(m.vertex_faces.items, 3 * nf);
+  resize_large(m.vertex_corners, 3 * nf);
+  for_blocks(exec, chunks, [&](std::size_t c0, std::size_t c1) {
+    for(std::size_t c = c0; c < c1; ++c)
+      for(std::size_t f = c * per_chunk; f < std::min(nf, (c + 1) * per_chunk); ++f)
+        for(int i = 0; i < 3; ++i)
+        {
+          const Index k = count[c][m.faces[f][i]]++;
+          m.vertex_faces.items[k] = Index(f);
+          m.vertex_corners[k] = static_cast<unsigned char>(i);
+        }
+  }, 1);
+}
+
 // Reads `tm` once, in the spatial order (sort_spatially). Throws std::invalid_argument if a face is not a triangle. With a parallel
 // `exec`, the descriptors are first listed in arrays (a FaceListGraph's ranges need not be
 // random access) and the maps are read from several threads.
@@ -215,54 +268,7 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
   if(not_triangle)
     throw std::invalid_argument("Mesh_denoising: the mesh has a face that is not a triangle");
   sort_spatially(m, border, exec);
-
-  // vertex -> faces, by counting sort so that each row is ordered by face index: the faces cut
-  // into one run per thread, each counted and then placed behind the runs before it (the rows
-  // are the same for any number of runs)
-  const std::size_t chunks = std::min<std::size_t>(thread_count(exec), 16),
-                    per_chunk = (nf + chunks - 1) / chunks;
-  std::vector<std::vector<Index>> count(chunks);
-  for_blocks(exec, chunks, [&](std::size_t c0, std::size_t c1) {
-    for(std::size_t c = c0; c < c1; ++c)
-    {
-      count[c].assign(nv, 0);
-      for(std::size_t f = c * per_chunk; f < std::min(nf, (c + 1) * per_chunk); ++f)
-        for(Index v : m.faces[f])
-          ++count[c][v];
-    }
-  }, 1);
-  resize_large(m.vertex_faces.offsets, nv + 1, Index(0));
-  for(std::size_t v = 0; v < nv; ++v)
-  {
-    Index total = 0;
-    for(std::size_t c = 0; c < chunks; ++c)
-      total += count[c][v];
-    m.vertex_faces.offsets[v + 1] = m.vertex_faces.offsets[v] + total;
-  }
-  for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t v = begin; v < end; ++v)
-    {
-      Index at = m.vertex_faces.offsets[v]; // count[c][v] becomes where run c writes row v
-      for(std::size_t c = 0; c < chunks; ++c)
-      {
-        const Index k = count[c][v];
-        count[c][v] = at;
-        at += k;
-      }
-    }
-  });
-  resize_large(m.vertex_faces.items, 3 * nf);
-  resize_large(m.vertex_corners, 3 * nf);
-  for_blocks(exec, chunks, [&](std::size_t c0, std::size_t c1) {
-    for(std::size_t c = c0; c < c1; ++c)
-      for(std::size_t f = c * per_chunk; f < std::min(nf, (c + 1) * per_chunk); ++f)
-        for(int i = 0; i < 3; ++i)
-        {
-          const Index k = count[c][m.faces[f][i]]++;
-          m.vertex_faces.items[k] = Index(f);
-          m.vertex_corners[k] = static_cast<unsigned char>(i);
-        }
-  }, 1);
+  build_vertex_faces(m, exec);
 
   // A vertex is on an open boundary if one of its edges is; found from the faces' halfedges,
   // which reaches every fan of a pinched vertex: the k-th halfedge of a face runs from its

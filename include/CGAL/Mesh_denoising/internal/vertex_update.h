@@ -593,27 +593,12 @@ inline Fold_neighbourhood fold_neighbourhood(const Flat_mesh& m, const std::vect
   const std::size_t sv = n.vertex.size();
   n.mesh.points.resize(sv);
   n.mesh.is_fixed.resize(sv);
-  n.mesh.vertex_faces.offsets.assign(sv + 1, 0);
   for(std::size_t i = 0; i < sv; ++i)
   {
     n.mesh.points[i] = x[n.vertex[i]];
     n.mesh.is_fixed[i] = m.is_fixed[n.vertex[i]] || !moves[n.vertex[i]];
   }
-  for(const std::array<Index, 3>& t : n.mesh.faces)
-    for(Index v : t)
-      ++n.mesh.vertex_faces.offsets[v + 1];
-  for(std::size_t i = 0; i < sv; ++i)
-    n.mesh.vertex_faces.offsets[i + 1] += n.mesh.vertex_faces.offsets[i];
-  n.mesh.vertex_faces.items.resize(n.mesh.vertex_faces.offsets[sv]);
-  n.mesh.vertex_corners.resize(n.mesh.vertex_faces.offsets[sv]);
-  std::vector<Index> fill(n.mesh.vertex_faces.offsets.begin(), n.mesh.vertex_faces.offsets.end() - 1);
-  for(std::size_t f = 0; f < n.mesh.faces.size(); ++f) // in increasing face index
-    for(int i = 0; i < 3; ++i)
-    {
-      const Index k = fill[n.mesh.faces[f][i]]++;
-      n.mesh.vertex_faces.items[k] = Index(f);
-      n.mesh.vertex_corners[k] = static_cast<unsigned char>(i);
-    }
+  build_vertex_faces(n.mesh); // one run: in increasing face index
   if(!m.crease_line.empty()) // the caller's creases, for the moving vertices
   {
     n.mesh.crease_line.resize(sv);
