@@ -25,8 +25,8 @@ struct Normal_field
   std::vector<Vec3> normals;  // input unit normals (zero for a degenerate face)
   std::vector<Vec3> centroids;
   std::vector<double> areas;  // sampling weights zeta_ij = S_j
-  // The automatic spatial width follows the local face spacing: row i's sigma_c is
-  // sigma_c * spacing[i] (local_spacing); empty: one width for every row.
+  // With adaptive_sigma_c, the spatial width follows the local face spacing: row i's width is
+  // sigma_c * spacing[i] (local_spacing); empty: sigma_c in every row.
   std::vector<double> spacing;
 };
 
