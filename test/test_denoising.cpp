@@ -1756,7 +1756,12 @@ TEST_CASE(adaptive_sigma_c_follows_the_spacing)
     CHECK(MD::denoise_mesh(given, np.adaptive_sigma_c(true).sigma_c(a.sigma_c)));
     CHECK(same_points(given, adaptive) && !same_points(uniform, adaptive));
     CHECK(all_finite(adaptive));
-    CHECK(errors(adaptive, cap).ev < 0.6 * errors(noisy, cap).ev);
+    const double ea = errors(adaptive, cap).ev, eu = errors(uniform, cap).ev;
+    // the spacing changes gradually here, and the adaptive width gains nothing (results page)
+    std::cout << std::setprecision(4) << "  cap, " << (scheme == MD::Scheme::local ? "local " : "global")
+              << ": E_v/mel " << errors(noisy, cap).ev << " -> " << eu << " with one width, " << ea
+              << " adaptive" << std::endl;
+    CHECK(ea < 0.6 * errors(noisy, cap).ev);
   }
   // a radius neighbourhood keeps one width: the switch changes nothing there
   const auto radius = params::face_neighborhood(MD::Face_neighborhood::radius).guidance(MD::Guidance::none);
