@@ -30,13 +30,14 @@ struct Normal_field
   std::vector<double> spacing;
 };
 
-// 1 / (2 sigma_c^2) of row i, from the global 1 / (2 sigma_c^2), kept below 1e30 (a zero distance
-// keeps its weight 1).
-inline double row_spatial_scale(const Normal_field& field, std::size_t i, double inv)
+// 1 / (2 sigma_c^2) of row i, from the global 1 / (2 sigma_c^2) and the rows' spacing
+// (Normal_field::spacing; empty: the same in every row), kept below 1e30 (a zero distance keeps
+// its weight 1).
+inline double row_spatial_scale(const std::vector<double>& spacing, std::size_t i, double inv)
 {
-  if(field.spacing.empty())
+  if(spacing.empty())
     return inv;
-  const double s = field.spacing[i];
+  const double s = spacing[i];
   return std::min(1e30, inv / (s * s));
 }
 
@@ -137,7 +138,7 @@ inline std::vector<Local_weight> spatial_weights(const Normal_field& field, doub
     field,
     [&](std::size_t i, Index j) {
       return -squared_length(field.centroids[i] - field.centroids[j]) *
-             row_spatial_scale(field, i, inv);
+             row_spatial_scale(field.spacing, i, inv);
     },
     exec);
 }
@@ -155,7 +156,7 @@ std::vector<T> input_weights(const Normal_field& field, const std::vector<Vec3>&
     field,
     [&](std::size_t i, Index j) {
       return -(squared_length(field.centroids[i] - field.centroids[j]) *
-                 row_spatial_scale(field, i, inv_c) +
+                 row_spatial_scale(field.spacing, i, inv_c) +
                squared_length(range[i] - range[j]) * inv_s);
     },
     exec);
@@ -320,15 +321,13 @@ inline void filter_round(const Flat_mesh& m, const std::vector<Vec3>& x, const C
   }
   // where 1 / 2 sigma^2 leaves the float range, any weight but that of an equal vector vanishes
   const double inv_c = std::min(1e30, 1.0 / (2.0 * sigma_c * sigma_c));
-  const float scale_c = float(-inv_c);
   const float scale_s = float(-std::min(1e30, 1.0 / (2.0 * sigma_s * sigma_s)));
   if(out.size() != nf)
     resize_large(out, nf);
   for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i)
     {
-      const float row_scale_c =
-        spacing.empty() ? scale_c : float(-std::min(1e30, inv_c / (spacing[i] * spacing[i])));
+      const float row_scale_c = float(-row_spatial_scale(spacing, i, inv_c));
       const Float4 sum = fused_bilateral_sum(r.centroids.data(), g->data(), r.normals.data(),
                                              r.areas.data(), nb.items.data(), nb.begin(i),
                                              nb.end(i), i, row_scale_c, scale_s);
