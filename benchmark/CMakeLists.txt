@@ -9,3 +9,7 @@ target_link_libraries(scaling PRIVATE Mesh_denoising::Mesh_denoising ${MESH_DENO
 
 # The machine's limits (bandwidth, load latency, a plain gather): no CGAL.
 add_executable(machine machine.cpp)
+
+# What benchmark/run runs, as one target, so that they compile side by side.
+add_custom_target(benchmark_suite)
+add_dependencies(benchmark_suite accuracy scaling machine)

@@ -39,6 +39,15 @@ else()
 endif()
 add_denoising_cases(test_mesh_types)
 
+# The programs the test suite runs, as one target: `cmake --build B --target test_programs -j2`
+# compiles them side by side (several targets named on one command line build one after the
+# other, since the generated top-level Makefile is not parallel).
+add_custom_target(test_programs)
+add_dependencies(test_programs test_denoising test_inputs test_mesh_types)
+if(TARGET bilateral_denoise)
+  add_dependencies(test_programs bilateral_denoise)
+endif()
+
 # The command-line tool: exit codes, messages and files.
 if(TARGET bilateral_denoise)
   set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
