@@ -44,12 +44,10 @@ add_denoising_cases(test_mesh_types)
 # other, since the generated top-level Makefile is not parallel).
 add_custom_target(test_programs)
 add_dependencies(test_programs test_denoising test_inputs test_mesh_types)
-if(TARGET bilateral_denoise)
-  add_dependencies(test_programs bilateral_denoise)
-endif()
 
 # The command-line tool: exit codes, messages and files.
 if(TARGET bilateral_denoise)
+  add_dependencies(test_programs bilateral_denoise) # the tests below run it
   set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
   file(MAKE_DIRECTORY ${cli_dir})
   set(noisy ${MESH_DENOISING_DATA_DIR}/fandisk_noisy.off)
