@@ -276,17 +276,19 @@ TEST_CASE(reader_repairs_what_it_can)
     CHECK(contains(r.notes().at(0), "6 polygons with more than 3 vertices were triangulated"));
   }
 
-  // PLY (binary) and STL (ASCII and binary) of the same mesh read back the same
+  // PLY (ASCII and binary) and STL (ASCII and binary) of the same mesh read back the same
   {
-    std::ostringstream ply(std::ios::binary), stl_ascii, stl_binary(std::ios::binary);
+    std::ostringstream ply(std::ios::binary), ply_ascii, stl_ascii, stl_binary(std::ios::binary);
     CGAL::IO::set_binary_mode(ply); // a stream's mode, not the named parameter, decides
     CGAL::IO::set_binary_mode(stl_binary);
     CHECK(CGAL::IO::write_PLY(ply, reference));
+    CHECK(CGAL::IO::write_PLY(ply_ascii, reference, CGAL::parameters::stream_precision(17)));
     CHECK(CGAL::IO::write_STL(stl_ascii, reference, CGAL::parameters::use_binary_mode(false)
                                                       .stream_precision(17)));
     CHECK(CGAL::IO::write_STL(stl_binary, reference));
     CHECK(stl_binary.str().size() == 84 + 50 * 12946);
     for(const auto& [text, format] : {std::pair{ply.str(), cli::Format::ply},
+                                      std::pair{ply_ascii.str(), cli::Format::ply},
                                       std::pair{stl_ascii.str(), cli::Format::stl}})
     {
       Mesh m;
@@ -311,6 +313,45 @@ TEST_CASE(reader_rejects_what_it_cannot_use)
   CHECK(contains(read_error(noisy_text.substr(0, noisy_text.size() / 2), cli::Format::ply),
                  "not a valid PLY file"));
   CHECK(contains(read_error("OFF\n2000000000 1 0\n0 0 0\n"), "more than the file can hold"));
+  {
+    // PLY list lengths, which the reader would allocate before reading a single index
+    const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                               "property float y\nproperty float z\nelement face 1\n"
+                               "property list ";
+    const std::string points = "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+    CHECK(read_error(header + "uchar int vertex_indices\n" + points + "3 0 1 2\n", cli::Format::ply)
+              .empty());
+    CHECK(contains(read_error(header + "uint int vertex_indices\n" + points + "4000000000 0 1 2\n",
+                              cli::Format::ply),
+                   "face 0, property 'vertex_indices': a list of 4000000000 items, more than"));
+    CHECK(contains(read_error(header + "int int vertex_indices\n" + points + "-1 0 1 2\n",
+                              cli::Format::ply),
+                   "a negative list length"));
+    CHECK(contains(read_error(header + "uchar int vertex_indices\n" + points + "300 0 1 2\n",
+                              cli::Format::ply),
+                   "a list length too large for its type"));
+    CHECK(contains(read_error(header + "uchar int vertex_indices\n" + points + "3 0 1 2.5\n",
+                              cli::Format::ply),
+                   "'2.5' is not a number of its type"));
+    // the same in binary: a length of 1.75e9 ints in a file of a hundred bytes
+    std::string binary = header + "int int vertex_indices\n" + "end_header\n";
+    binary.replace(binary.find("ascii"), 5, "binary_little_endian");
+    auto append = [&binary](std::uint32_t v) { // little-endian, whatever the host
+      for(int k = 0; k < 4; ++k)
+        binary += char((v >> (8 * k)) & 0xff);
+    };
+    for(float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+    {
+      std::uint32_t bits;
+      std::memcpy(&bits, &x, 4);
+      append(bits);
+    }
+    for(std::uint32_t v : {1750000000u, 0u, 1u, 2u})
+      append(v);
+    CHECK(contains(read_error(binary, cli::Format::ply), "a list of 1750000000 items, more than"));
+    binary.replace(binary.size() - 16, 4, "\x03\0\0\0", 4);
+    CHECK(read_error(binary, cli::Format::ply).empty());
+  }
   CHECK(contains(read_error("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "has no faces"));
   CHECK(contains(read_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "not a valid OFF file"));
   CHECK(contains(read_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", cli::Format::obj),

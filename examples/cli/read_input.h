@@ -198,9 +198,98 @@ bool read_ascii_off(std::istream& is, std::streamoff size, const std::string& na
   return true;
 }
 
-// The header of a PLY file, checked before CGAL's reader, which trusts it (a "property" line
-// before any "element" line makes it read past an empty list).
-inline void check_ply_header(std::istream& is, std::streamoff size, const std::string& name)
+namespace ply {
+
+// A PLY property as CGAL's reader reads it: a scalar, or a list of `item` preceded by its length.
+struct Type
+{
+  int bytes = 0;       // in a binary file
+  bool real = false;   // float or double
+  bool is_signed = false;
+};
+
+inline std::optional<Type> type_named(const std::string& t)
+{
+  static const std::pair<const char*, Type> types[] = {
+      {"char", {1, false, true}},    {"uchar", {1, false, false}},  {"short", {2, false, true}},
+      {"ushort", {2, false, false}}, {"int", {4, false, true}},     {"uint", {4, false, false}},
+      {"float", {4, true, true}},    {"double", {8, true, true}},   {"int8", {1, false, true}},
+      {"uint8", {1, false, false}},  {"int16", {2, false, true}},   {"uint16", {2, false, false}},
+      {"int32", {4, false, true}},   {"uint32", {4, false, false}}, {"float32", {4, true, true}},
+      {"float64", {8, true, true}}};
+  for(const auto& [name, type] : types)
+    if(t == name)
+      return type;
+  return std::nullopt;
+}
+
+struct Property
+{
+  std::string name;
+  bool list = false;
+  Type count, item; // `count` only for a list
+};
+
+struct Element
+{
+  std::string name;
+  std::size_t count = 0;
+  std::vector<Property> properties;
+};
+
+// The largest value a list length of type `t` can have.
+inline std::uint64_t largest(const Type& t)
+{
+  return t.is_signed ? (std::uint64_t(1) << (8 * t.bytes - 1)) - 1
+                     : (std::uint64_t(1) << (8 * t.bytes)) - 1;
+}
+
+// Whether `word` is a whole number (sign and digits) or, for a real type, a decimal number as
+// `operator>>` reads it: what CGAL's ASCII reader would read as one value and nothing more.
+inline bool is_number(const char* b, const char* e, bool real)
+{
+  if(b != e && (*b == '+' || *b == '-'))
+    ++b;
+  const char* digits = b;
+  while(b != e && std::isdigit(static_cast<unsigned char>(*b)))
+    ++b;
+  if(!real)
+    return b != digits && b == e;
+  bool mantissa = b != digits;
+  if(b != e && *b == '.')
+  {
+    const char* fraction = ++b;
+    while(b != e && std::isdigit(static_cast<unsigned char>(*b)))
+      ++b;
+    mantissa = mantissa || b != fraction;
+  }
+  if(!mantissa)
+    return false;
+  if(b != e && (*b == 'e' || *b == 'E'))
+  {
+    if(++b != e && (*b == '+' || *b == '-'))
+      ++b;
+    const char* exponent = b;
+    while(b != e && std::isdigit(static_cast<unsigned char>(*b)))
+      ++b;
+    if(b == exponent)
+      return false;
+  }
+  return b == e;
+}
+
+} // namespace ply
+
+// A PLY file is checked before CGAL's reader, which trusts it:
+// - the header: a "property" line before any "element" line makes it read past an empty list; a
+//   coordinate that is not a floating-point property, or an unknown type, makes it dereference
+//   null;
+// - the body: it allocates every list at the length the file gives, before reading the items, so
+//   that one corrupt length asks for gigabytes. Each length is therefore checked against what the
+//   rest of the file can hold, element by element; an ASCII value must also be one number, so that
+//   the walk reads the values CGAL's reader would. A file that ends early is left to the reader,
+//   which reports it.
+inline void check_ply(std::istream& is, std::streamoff size, const std::string& name)
 {
   const std::streampos start = is.tellg();
   auto fail = [&](const std::string& why) {
@@ -209,19 +298,9 @@ inline void check_ply_header(std::istream& is, std::streamoff size, const std::s
   std::string line;
   if(!std::getline(is, line) || line.compare(0, 3, "ply") != 0)
     fail("it does not start with 'ply'");
-  // CGAL's reader also dereferences null when a coordinate is not a floating-point property or
-  // a type is unknown: only what it reads safely passes.
-  auto is_type = [](const std::string& t) {
-    static const char* const types[] = {"char", "uchar", "short", "ushort", "int", "uint",
-                                        "float", "double", "int8", "uint8", "int16", "uint16",
-                                        "int32", "uint32", "float32", "float64"};
-    return std::find(std::begin(types), std::end(types), t) != std::end(types);
-  };
-  auto is_real = [](const std::string& t) {
-    return t == "float" || t == "double" || t == "float32" || t == "float64";
-  };
-  bool format = false, end = false;
-  std::string element;
+  std::string format;
+  bool end = false;
+  std::vector<ply::Element> elements;
   int coordinates = 0;
   while(!end && std::getline(is, line))
   {
@@ -231,45 +310,54 @@ inline void check_ply_header(std::istream& is, std::streamoff size, const std::s
       continue;
     if(keyword == "format")
     {
-      std::string kind;
-      words >> kind;
-      if(kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian")
-        fail("unknown format '" + kind + "'");
-      format = true;
+      words >> format;
+      if(format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        fail("unknown format '" + format + "'");
     }
     else if(keyword == "element")
     {
+      ply::Element element;
       double count = -1;
-      if(!(words >> element >> count) || !(count >= 0) || count > double(size))
+      if(!(words >> element.name >> count) || !(count >= 0) || count > double(size))
         fail("bad element line '" + line + "'");
+      element.count = std::size_t(count);
+      elements.push_back(std::move(element));
     }
     else if(keyword == "property")
     {
-      if(element.empty())
+      if(elements.empty())
         fail("a property before any element");
-      std::string type, property;
+      ply::Element& element = elements.back();
+      ply::Property property;
+      std::string type;
       if(!(words >> type))
         fail("bad property line '" + line + "'");
       if(type == "list")
       {
         std::string count_type, item_type;
-        if(!(words >> count_type >> item_type >> property) || !is_type(count_type) ||
-           !is_type(item_type) || is_real(count_type))
+        if(!(words >> count_type >> item_type >> property.name) || !ply::type_named(count_type) ||
+           !ply::type_named(item_type) || ply::type_named(count_type)->real)
           fail("bad property line '" + line + "'");
-        if(element == "face" && is_real(item_type))
+        property.list = true;
+        property.count = *ply::type_named(count_type);
+        property.item = *ply::type_named(item_type);
+        if(element.name == "face" && property.item.real)
           fail("face indices of a floating-point type");
       }
       else
       {
-        if(!(words >> property) || !is_type(type))
+        if(!(words >> property.name) || !ply::type_named(type))
           fail("bad property line '" + line + "'");
-        if(element == "vertex" && (property == "x" || property == "y" || property == "z"))
+        property.item = *ply::type_named(type);
+        if(element.name == "vertex" &&
+           (property.name == "x" || property.name == "y" || property.name == "z"))
         {
-          if(!is_real(type))
-            fail("vertex coordinate '" + property + "' of type " + type);
+          if(!property.item.real)
+            fail("vertex coordinate '" + property.name + "' of type " + type);
           ++coordinates;
         }
       }
+      element.properties.push_back(property);
     }
     else if(keyword == "end_header")
       end = true;
@@ -278,8 +366,89 @@ inline void check_ply_header(std::istream& is, std::streamoff size, const std::s
   }
   if(coordinates != 3)
     fail("the vertices need exactly one x, y and z");
-  if(!format || !end)
+  if(format.empty() || !end)
     fail("incomplete header");
+
+  // The body, walked as the reader will read it.
+  const std::streamoff offset = is.tellg();
+  if(offset < 0 || offset > size)
+    fail("incomplete header");
+  std::string body(std::size_t(size - offset), '\0');
+  is.read(&body[0], std::streamsize(body.size()));
+  body.resize(std::size_t(is.gcount()));
+  const char* p = body.data();
+  const char* const e = p + body.size();
+  const bool ascii = format == "ascii", big_endian = format == "binary_big_endian";
+  auto where = [&](const ply::Element& element, std::size_t i, const ply::Property& property) {
+    return element.name + " " + std::to_string(i) + ", property '" + property.name + "'";
+  };
+  // Steps over one value of `property` of item `i` of `element`: false where the file ends. A list
+  // length is returned in `length`.
+  auto value = [&](const ply::Element& element, std::size_t i, const ply::Property& property,
+                   bool is_length, std::uint64_t& length) {
+    const ply::Type& type = is_length ? property.count : property.item;
+    if(!ascii)
+    {
+      if(e - p < type.bytes)
+        return false;
+      if(is_length)
+      {
+        std::uint64_t v = 0;
+        for(int k = 0; k < type.bytes; ++k)
+          v |= std::uint64_t(static_cast<unsigned char>(p[big_endian ? type.bytes - 1 - k : k]))
+               << (8 * k);
+        if(type.is_signed && (v >> (8 * type.bytes - 1)) != 0)
+          fail(where(element, i, property) + ": a negative list length");
+        length = v;
+      }
+      p += type.bytes;
+      return true;
+    }
+    while(p != e && std::isspace(static_cast<unsigned char>(*p)))
+      ++p;
+    if(p == e)
+      return false;
+    const char* b = p;
+    while(p != e && !std::isspace(static_cast<unsigned char>(*p)))
+      ++p;
+    if(!ply::is_number(b, p, type.real))
+      fail(where(element, i, property) + ": '" +
+           std::string(b, std::size_t(std::min<std::ptrdiff_t>(p - b, 20))) +
+           "' is not a number of its type");
+    if(is_length)
+    {
+      if(*b == '-')
+        fail(where(element, i, property) + ": a negative list length");
+      length = 0;
+      for(const char* c = (*b == '+') ? b + 1 : b; c != p; ++c)
+        if((length = length * 10 + std::uint64_t(*c - '0')) > ply::largest(type))
+          fail(where(element, i, property) + ": a list length too large for its type");
+    }
+    return true;
+  };
+  auto walk = [&] {
+    for(const ply::Element& element : elements)
+      for(std::size_t i = 0; i < element.count; ++i)
+        for(const ply::Property& property : element.properties)
+        {
+          std::uint64_t length = 0, unused = 0;
+          if(!value(element, i, property, property.list, length))
+            return;
+          if(!property.list)
+            continue;
+          // an item needs at least its bytes, or a digit and a space
+          const std::uint64_t room =
+              ascii ? std::uint64_t(e - p + 1) / 2
+                    : std::uint64_t(e - p) / std::uint64_t(property.item.bytes);
+          if(length > room)
+            fail(where(element, i, property) + ": a list of " + std::to_string(length) +
+                 " items, more than the rest of the file holds");
+          for(std::uint64_t k = 0; k < length; ++k)
+            if(!value(element, i, property, false, unused))
+              return;
+        }
+  };
+  walk();
   is.clear();
   is.seekg(start);
 }
@@ -535,7 +704,7 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
     ok = CGAL::IO::read_OBJ(is, points, polygons, quiet);
     break;
   case Format::ply:
-    internal::check_ply_header(is, size, name);
+    internal::check_ply(is, size, name);
     ok = CGAL::IO::read_PLY(is, points, polygons, quiet);
     break;
   case Format::stl:
