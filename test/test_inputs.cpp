@@ -11,6 +11,7 @@
 #include "../examples/cli/read_input.h"
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -276,11 +277,35 @@ TEST_CASE(reader_repairs_what_it_can)
     CHECK(contains(r.notes().at(0), "6 polygons with more than 3 vertices were triangulated"));
   }
 
-  // PLY (ASCII and binary) and STL (ASCII and binary) of the same mesh read back the same
+  // PLY (ASCII and binary), STL (ASCII and binary) and binary OFF of the same mesh read back the same
   {
     std::ostringstream ply(std::ios::binary), ply_ascii, stl_ascii, stl_binary(std::ios::binary);
     CGAL::IO::set_binary_mode(ply); // a stream's mode, not the named parameter, decides
     CGAL::IO::set_binary_mode(stl_binary);
+    // binary OFF, which CGAL's write_OFF does not write: big-endian counts, float coordinates,
+    // then each face's vertex count, indices and number of colour components
+    std::string off_binary = "OFF BINARY\n";
+    auto append = [&off_binary](std::uint32_t v) {
+      for(int k = 3; k >= 0; --k)
+        off_binary += char((v >> (8 * k)) & 0xff);
+    };
+    for(std::size_t n : {std::size_t(num_vertices(reference)), std::size_t(num_faces(reference)), std::size_t(0)})
+      append(std::uint32_t(n));
+    for(auto v : vertices(reference))
+      for(int k = 0; k < 3; ++k)
+      {
+        const float x = float(reference.point(v)[k]);
+        std::uint32_t bits;
+        std::memcpy(&bits, &x, 4);
+        append(bits);
+      }
+    for(auto f : faces(reference))
+    {
+      append(3);
+      for(auto v : vertices_around_face(halfedge(f, reference), reference))
+        append(std::uint32_t(v));
+      append(0);
+    }
     CHECK(CGAL::IO::write_PLY(ply, reference));
     CHECK(CGAL::IO::write_PLY(ply_ascii, reference, CGAL::parameters::stream_precision(17)));
     CHECK(CGAL::IO::write_STL(stl_ascii, reference, CGAL::parameters::use_binary_mode(false)
@@ -297,9 +322,14 @@ TEST_CASE(reader_repairs_what_it_can)
       CHECK(num_faces(m) == 12946 && num_vertices(m) == 6475);
       CHECK(oriented_faces(m) == reference_orientation);
     }
-    Mesh m; // binary STL stores floats: same topology, positions to float precision
-    read(stl_binary.str(), cli::Format::stl, m);
-    CHECK(num_faces(m) == 12946 && num_vertices(m) == 6475);
+    // binary STL and OFF store floats: same topology, positions to float precision
+    for(const auto& [text, format] : {std::pair{stl_binary.str(), cli::Format::stl},
+                                      std::pair{off_binary, cli::Format::off}})
+    {
+      Mesh m;
+      CHECK(read(text, format, m).notes().empty());
+      CHECK(num_faces(m) == 12946 && num_vertices(m) == 6475);
+    }
   }
   return 0;
 }
@@ -351,6 +381,31 @@ TEST_CASE(reader_rejects_what_it_cannot_use)
     CHECK(contains(read_error(binary, cli::Format::ply), "a list of 1750000000 items, more than"));
     binary.replace(binary.size() - 16, 4, "\x03\0\0\0", 4);
     CHECK(read_error(binary, cli::Format::ply).empty());
+  }
+  {
+    // binary OFF (big-endian): a face that claims a billion vertices, then the same face right
+    std::string off = "OFF BINARY\n";
+    auto append = [&off](std::uint32_t v) {
+      for(int k = 3; k >= 0; --k)
+        off += char((v >> (8 * k)) & 0xff);
+    };
+    for(std::uint32_t v : {3u, 1u, 0u})
+      append(v);
+    for(float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+    {
+      std::uint32_t bits;
+      std::memcpy(&bits, &x, 4);
+      append(bits);
+    }
+    const std::size_t face = off.size();
+    for(std::uint32_t v : {1000000000u, 0u, 1u, 2u, 0u})
+      append(v);
+    CHECK(contains(read_error(off), "the number of vertices of face 0: 1000000000, more than the rest"));
+    off[face] = off[face + 1] = off[face + 2] = '\0';
+    off[face + 3] = '\3';
+    CHECK(read_error(off).empty());
+    CHECK(contains(read_error("C" + off), "only plain 'OFF BINARY' is read"));
+    CHECK(contains(read_error(off.substr(0, off.size() - 6)), "not a valid binary OFF file"));
   }
   CHECK(contains(read_error("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "has no faces"));
   CHECK(contains(read_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "not a valid OFF file"));

@@ -104,13 +104,86 @@ inline bool is_binary_stl_size(std::uint32_t count, std::streamoff size)
   return size == 84 + 50 * std::streamoff(count);
 }
 
-// Reads an ASCII OFF file (OFF, COFF, NOFF, ... : extra values on a line, such as colours, are
-// skipped). Returns false for a binary OFF file, left to CGAL's reader; throws on anything else
-// that is not a valid OFF file. CGAL's scanner is not used for text: it converts out-of-range
-// indices from double to integer, which is undefined behaviour.
+// The body of a binary OFF file, after its "OFF BINARY" line (the form CGAL writes): big-endian
+// 32-bit integers nv, nf, ne, nv vertices of three 32-bit floats, then per face its number of
+// vertices, their indices and a number of colour components followed by that many floats.
+// CGAL's reader trusts the counts: it allocates a face at the size the file gives before reading
+// an index, so that one corrupt count asks for gigabytes. Here every count is checked against
+// what the rest of the file holds first.
 template <typename Point, typename Polygon>
-bool read_ascii_off(std::istream& is, std::streamoff size, const std::string& name,
-                    std::vector<Point>& points, std::vector<Polygon>& polygons)
+bool read_binary_off_body(std::istream& is, std::streamoff size, const std::string& name,
+                          std::vector<Point>& points, std::vector<Polygon>& polygons)
+{
+  auto fail = [&](const std::string& why) {
+    throw std::invalid_argument("cannot read " + name + ": not a valid binary OFF file, or truncated (" +
+                                why + ")");
+  };
+  const std::streamoff offset = is.tellg();
+  if(offset < 0 || offset > size)
+    fail("no data after the header");
+  std::string body(std::size_t(size - offset), '\0');
+  is.read(&body[0], std::streamsize(body.size()));
+  body.resize(std::size_t(is.gcount()));
+  std::size_t at = 0;
+  auto left = [&] { return body.size() - at; }; // bytes
+  auto word = [&]() { // the next big-endian 32-bit word
+    if(left() < 4)
+      fail("it ends early");
+    std::uint32_t v = 0;
+    for(int k = 0; k < 4; ++k)
+      v = (v << 8) | static_cast<unsigned char>(body[at++]);
+    return v;
+  };
+  auto count = [&](const std::string& what, std::size_t bytes_each) {
+    const std::int32_t n = static_cast<std::int32_t>(word());
+    if(n < 0 || std::uint64_t(n) * bytes_each > left())
+      fail(what + ": " + std::to_string(n) + ", more than the rest of the file holds");
+    return std::size_t(n);
+  };
+  auto real = [&]() {
+    const std::uint32_t bits = word();
+    float x;
+    std::memcpy(&x, &bits, 4);
+    return double(x);
+  };
+  const std::size_t nv = count("the number of vertices", 12);
+  const std::size_t nf = count("the number of faces", 0);
+  word(); // the number of edges, unused
+  if(nv * 12 + nf * 8 > left())
+    fail("its header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+         " faces, more than the file can hold");
+  points.reserve(nv);
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    const double x = real(), y = real(), z = real();
+    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      fail("vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+    points.emplace_back(x, y, z);
+  }
+  polygons.reserve(nf);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    Polygon p(count("the number of vertices of face " + std::to_string(f), 4));
+    for(auto& v : p)
+    {
+      v = word();
+      if(v >= nv)
+        fail("face " + std::to_string(f) + " has a vertex index that is not one of the " +
+             std::to_string(nv) + " vertices");
+    }
+    at += 4 * count("the number of colour components of face " + std::to_string(f), 4);
+    polygons.push_back(std::move(p));
+  }
+  return true;
+}
+
+// Reads an ASCII OFF file (OFF, COFF, NOFF, ... : extra values on a line, such as colours, are
+// skipped), or a plain binary one (read_binary_off_body); throws on anything that is not a valid
+// OFF file. CGAL's scanner is not used for text: it converts out-of-range indices from double to
+// integer, which is undefined behaviour.
+template <typename Point, typename Polygon>
+bool read_off(std::istream& is, std::streamoff size, const std::string& name,
+              std::vector<Point>& points, std::vector<Polygon>& polygons)
 {
   auto fail = [&](const std::string& why) {
     throw std::invalid_argument("cannot read " + name + ": not a valid OFF file, or truncated (" +
@@ -157,7 +230,11 @@ bool read_ascii_off(std::istream& is, std::streamoff size, const std::string& na
     fail("it does not start with OFF");
   std::size_t first = 1;
   if(words.size() > 1 && words[1] == "BINARY")
-    return false;
+  {
+    if(magic != "OFF")
+      fail("of the binary OFF files only plain 'OFF BINARY' is read, not '" + magic + " BINARY'");
+    return read_binary_off_body(is, size, name, points, polygons);
+  }
   if(magic[0] == 'n' || magic.find('4') != std::string::npos)
     fail("only 3D OFF files are read");
   if(words.size() == 1)
@@ -692,13 +769,7 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
   switch(format)
   {
   case Format::off:
-    ok = internal::read_ascii_off(is, size, name, points, polygons);
-    if(!ok) // binary
-    {
-      is.clear();
-      is.seekg(0);
-      ok = CGAL::IO::read_OFF(is, points, polygons, quiet);
-    }
+    ok = internal::read_off(is, size, name, points, polygons);
     break;
   case Format::obj:
     ok = CGAL::IO::read_OBJ(is, points, polygons, quiet);
