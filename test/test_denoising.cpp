@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <string>
+#include <tuple>
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
@@ -1596,7 +1597,8 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
     const MD::Automatic_parameters ip = MD::automatic_parameters(impulsive, plain);
     MD::internal::Noise_estimate level_alone;
     level_alone.level = ip.noise_level;
-    CHECK(ip.number_of_iterations > MD::internal::automatic_normal_iterations(level_alone, 1.0));
+    CHECK(ip.number_of_iterations >
+          MD::internal::automatic_normal_iterations(level_alone, 1.0, ip.filter_decay));
     // measured on a sample of the vertices (as on large meshes), and the neighbours of its
     // outliers: the same for any thread count, and close to the measure on every vertex
     const auto flat = MD::internal::read_problem(impulsive, MD::internal::Settings(),
@@ -1648,6 +1650,35 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
       CHECK(MD::automatic_parameters(noisy, np.number_of_iterations(7)).number_of_iterations == 7);
       CHECK(MD::automatic_parameters(noisy, np.lambda(0.5)).lambda == 0.5);
     }
+  {
+    // at low noise the plain filter's decay scales K: measured there, the same at any scale and
+    // thread count, and not measured at the shipped mesh's level or with K given
+    const auto plain = params::guidance(MD::Guidance::none);
+    Mesh low = truth;
+    MD::add_noise(low, MD::Noise::gaussian, 0.1, 17);
+    Mesh low_scaled = low;
+    for(auto v : vertices(low_scaled))
+      low_scaled.point(v) = CGAL::ORIGIN + 1000.0 * (low.point(v) - CGAL::ORIGIN);
+    const MD::Automatic_parameters a = MD::automatic_parameters(low, plain);
+    const MD::Automatic_parameters b = MD::automatic_parameters(low_scaled, plain);
+    const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(low, plain);
+    std::cout << "  filter decay at 0.1 mel of noise: " << a.filter_decay << " (level "
+              << a.noise_level << ", K " << a.number_of_iterations << ")\n";
+    CHECK(a.noise_level < MD::internal::decay_none_above);
+    CHECK(a.filter_decay > 0 && a.filter_decay < MD::internal::decay_reference); // a CAD model settles
+    CHECK(std::abs(b.filter_decay / a.filter_decay - 1) < 1e-4 &&
+          b.number_of_iterations == a.number_of_iterations);
+    CHECK(c.filter_decay == a.filter_decay && c.number_of_iterations == a.number_of_iterations);
+    MD::internal::Noise_estimate n;
+    n.level = a.noise_level;
+    n.tail = a.noise_tail;
+    n.isolated = a.isolated_outliers;
+    CHECK(a.number_of_iterations == MD::internal::automatic_normal_iterations(n, 1.0, a.filter_decay));
+    CHECK(a.number_of_iterations > MD::internal::automatic_normal_iterations(n, 1.0));
+    CHECK(MD::automatic_parameters(noisy, plain).filter_decay == -1);
+    CHECK(MD::automatic_parameters(low, plain.number_of_iterations(3)).filter_decay == -1);
+    CHECK(MD::automatic_parameters(low, params::scheme(MD::Scheme::global)).filter_decay == -1);
+  }
   // the plain Scheme I defaults: more iterations on more noise
   Mesh noisier = truth;
   MD::add_noise(noisier, MD::Noise::gaussian, 0.8, 7);
@@ -1738,6 +1769,40 @@ Mesh uneven_cap()
 // (doc/results.md, "Adaptive sigma_c"); checked below, both schemes below 0.8 times. Here, on a
 // cap whose faces grow 20-fold towards the rim, the contract: a given width is scaled the same,
 // off by default, and a radius neighbourhood keeps one width.
+// At low noise the level alone cannot tell fine organic detail from a CAD model: the filter's
+// decay gives the organic model fewer iterations and the CAD model more, and each comes out
+// closer to its ground truth than with the level's K alone.
+TEST_CASE(low_noise_iterations_follow_the_filter_decay)
+{
+  if(!have_shared_data())
+    return test::skipped;
+  const auto plain = params::guidance(MD::Guidance::none);
+  for(const auto& [name, seed, organic] : {std::tuple{"bunny", 5, true}, std::tuple{"fandisk", 17, false}})
+  {
+    const Mesh truth = load(shared + "/clean/" + name + ".obj");
+    Mesh noisy = truth;
+    MD::add_noise(noisy, MD::Noise::gaussian, 0.1, seed);
+    const MD::Automatic_parameters a = MD::automatic_parameters(noisy, plain);
+    MD::internal::Noise_estimate n;
+    n.level = a.noise_level;
+    n.tail = a.noise_tail;
+    n.isolated = a.isolated_outliers;
+    const unsigned level_alone = MD::internal::automatic_normal_iterations(n, 1.0);
+    Mesh with_decay = noisy, without = noisy;
+    CHECK(MD::denoise_mesh(with_decay, plain));
+    CHECK(MD::denoise_mesh(without, plain.number_of_iterations(level_alone)));
+    const double ev = errors(with_decay, truth).ev, ev_alone = errors(without, truth).ev;
+    std::cout << "  " << name << " at 0.1 mel: decay " << a.filter_decay << ", K "
+              << a.number_of_iterations << " (level alone " << level_alone << "), E_v " << ev
+              << " (" << ev_alone << ")\n";
+    CHECK(organic ? a.filter_decay > MD::internal::decay_reference
+                  : a.filter_decay < MD::internal::decay_reference);
+    CHECK(organic ? a.number_of_iterations < level_alone : a.number_of_iterations > level_alone);
+    CHECK(ev < ev_alone);
+  }
+  return 0;
+}
+
 TEST_CASE(adaptive_sigma_c_follows_the_spacing)
 {
   const Mesh cap = uneven_cap();

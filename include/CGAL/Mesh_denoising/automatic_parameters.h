@@ -26,6 +26,11 @@ struct Automatic_parameters
   /// the share of the measured vertices that are isolated outliers: far off the surface their
   /// neighbours describe while those neighbours are not (impulses, not sharp features)
   double isolated_outliers = 0;
+  /// Scheme I, plain filter, at a noise level under 0.11: how quickly the filter settles, the
+  /// area-weighted mean angle the normals turn in its fifth iteration over that of its first
+  /// (recomputed weights), which scales the automatic number of iterations; -1 where it was not
+  /// measured (a higher noise level, another method, or `number_of_iterations` given)
+  double filter_decay = -1;
   Scheme scheme = Scheme::local; ///< the normal filter: Scheme I or Scheme II
   Guidance guidance = Guidance::none; ///< `Guidance::none` also with a `guidance_normal_map`
   Face_neighborhood face_neighborhood = Face_neighborhood::vertex; ///< the faces a face is filtered with
@@ -86,9 +91,13 @@ double estimate_noise_level(const TriangleMesh& tm,
   - plain filter: `sigma_s` is 0.4, or 0.6 from \f$ \nu = 0.5 \f$ on;
   - plain filter, Scheme I: `number_of_iterations` is the value of the ladder 1, 2, 3, 5, 7,
     10, 14, 20, 30, 40 nearest in ratio to
-    \f$ 34\, s\, \nu^{1.2}\, \tau^{1.5 \min(1,\, i / 0.04)} \f$ (\f$ \tau \f$ within
+    \f$ 34\, s\, \nu^{1.2}\, \tau^{1.5 \min(1,\, i / 0.04)}\, f \f$ (\f$ \tau \f$ within
     [0.5, 4]): more iterations where the noise has impulses, not where sharp features make the
-    tail;
+    tail. At low noise, \f$ f = (d / 0.055)^{-0.375 w} \f$ within [1/3, 3], with \f$ d \f$
+    the filter's decay (`filter_decay`) and \f$ w \f$ 1 up to \f$ \nu = 0.07 \f$, falling
+    linearly to 0 at \f$ \nu = 0.11 \f$ (\f$ f = 1 \f$ from there on): fine organic detail,
+    which the filter keeps eroding, gets fewer iterations than a piecewise smooth model at the
+    same noise level, on which the filter soon settles;
   - plain filter, Scheme II: \f$ \lambda = 0.0003 / (s \nu^2) \f$, within [0.0003, 0.1];
   - guidance (`Guidance::automatic`, the default): `Guidance::patch` in the local scheme where
     \f$ \nu \ge 0.28 \f$, `Guidance::none` otherwise;
@@ -121,6 +130,7 @@ Automatic_parameters automatic_parameters(const TriangleMesh& tm,
   a.noise_level = n.level;
   a.noise_tail = n.tail;
   a.isolated_outliers = n.isolated;
+  a.filter_decay = p.decay;
   a.scheme = s.scheme;
   a.guidance = s.guide == internal::Guide_kind::patch ? Guidance::patch : Guidance::none;
   a.face_neighborhood = s.neighborhood;

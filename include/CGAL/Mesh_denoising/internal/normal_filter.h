@@ -367,6 +367,44 @@ inline bool filter_normals_local(const Normal_field& field, double sigma_s, doub
                        sigma_s, iterations, recompute_weights, guide, out, progress, exec);
 }
 
+// How quickly the plain filter settles on `field`: the area-weighted mean angle by which the
+// normals turn in iteration filter_decay_iteration over the mean angle they turn in the first,
+// with recomputed weights and the normals as their own guidance (the defaults' filter). Noise
+// on a piecewise smooth surface is gone in a few iterations and the filter then nearly stops
+// (0.03-0.045 at low noise on the benchmark's CAD models); on fine organic detail it keeps
+// eroding the detail (0.08-0.11), which wants fewer iterations at the same noise level
+// (automatic_normal_iterations). -1 where the first iteration turns nothing. The field's
+// normals are the input's again on return. Deterministic and the same for any number of
+// threads: the rows are independent and the sums run in face order.
+constexpr unsigned filter_decay_iteration = 5;
+
+inline double filter_decay(Normal_field& field, double sigma_s, double sigma_c,
+                           const Execution& exec = {})
+{
+  const std::vector<Local_weight> w = spatial_weights(field, sigma_c, exec);
+  std::vector<Vec3> input = field.normals, next;
+  auto turned = [&] { // area-weighted mean angle from field.normals to next
+    double sum = 0, area = 0;
+    for(std::size_t i = 0; i < next.size(); ++i)
+    {
+      const Vec3& a = field.normals[i];
+      const Vec3& b = next[i];
+      sum += field.areas[i] * std::atan2(std::sqrt(squared_length(cross(a, b))), dot(a, b));
+      area += field.areas[i];
+    }
+    return area > 0 ? sum / area : 0.0;
+  };
+  double first = 0, last = 0;
+  for(unsigned k = 1; k <= filter_decay_iteration; ++k)
+  {
+    iterate_local(field, w, sigma_s, 1, true, Guide{}, next, Progress{}, exec);
+    (k == 1 ? first : last) = turned();
+    field.normals.swap(next);
+  }
+  field.normals.swap(input);
+  return first > 0 ? last / first : -1.0;
+}
+
 } // namespace internal
 } // namespace Mesh_denoising
 } // namespace CGAL

@@ -236,6 +236,7 @@ struct Problem
   double sigma_c = 0;
   double radius = 0;  // of a radius neighbourhood
   Noise_estimate noise; // estimate_noise, where an automatic choice needed it (level -1: not)
+  double decay = -1;    // filter_decay, where the automatic K needed it (-1: not measured)
   bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
   Guide_kind guide_kind = Guide_kind::normals;
   std::vector<Vec3> guidance_field; // guidance_normal_map, unit vectors
@@ -417,7 +418,8 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
 // The amount of smoothing, where the caller did not give it, from the noise level nu of the
 // input (estimate_noise, measured once: the level nu, the tail tau and the share of isolated
 // outliers i) and the caller's strength s (read_problem has chosen sigma_s already):
-// - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(1.5 min(1, i / 0.04));
+// - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(1.5 min(1, i / 0.04)),
+//   times the filter's decay's factor at nu < 0.11 (automatic_normal_iterations);
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
 // - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2);
 // - a guidance field given by the caller: K = 30 s rounds (at least 1);
@@ -435,7 +437,11 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
   if(plain && local)
   {
     if(!s.iterations_given)
-      s.normal_iterations = automatic_normal_iterations(p.noise, s.strength);
+    {
+      if(decay_weight(p.noise.level) > 0)
+        p.decay = filter_decay(p.field, p.sigma_s, p.sigma_c, exec);
+      s.normal_iterations = automatic_normal_iterations(p.noise, s.strength, p.decay);
+    }
   }
   else if(plain)
   {
