@@ -1675,6 +1675,15 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
     n.isolated = a.isolated_outliers;
     CHECK(a.number_of_iterations == MD::internal::automatic_normal_iterations(n, 1.0, a.filter_decay));
     CHECK(a.number_of_iterations > MD::internal::automatic_normal_iterations(n, 1.0));
+    // the run reuses the measurement's iterations: the same bits as K given by hand, on any
+    // number of threads
+    Mesh automatic = low, by_hand = low, parallel = low;
+    CHECK(MD::denoise_mesh(automatic, plain));
+    CHECK(MD::denoise_mesh(by_hand, plain.sigma_s(a.sigma_s).sigma_c(a.sigma_c)
+                                      .number_of_iterations(a.number_of_iterations)));
+    CHECK(MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel, plain));
+    CHECK(same_points(automatic, by_hand));
+    CHECK(same_points(automatic, parallel));
     CHECK(MD::automatic_parameters(noisy, plain).filter_decay == -1);
     CHECK(MD::automatic_parameters(low, plain.number_of_iterations(3)).filter_decay == -1);
     CHECK(MD::automatic_parameters(low, params::scheme(MD::Scheme::global)).filter_decay == -1);

@@ -108,7 +108,10 @@ void print_help(std::ostream& os)
         "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
         "                            [automatic: from the noise level v, tail t and isolated\n"
         "                            outliers i (printed), the value of 1 2 3 5 7 10 14 20 30\n"
-        "                            40 nearest to 34 x S x v^1.2 x t^(1.5 min(1, i/0.04));\n"
+        "                            40 nearest to 34 x S x v^1.2 x t^(1.5 min(1, i/0.04)),\n"
+        "                            times (d/0.055)^(-0.375 w) below v = 0.11, with d how\n"
+        "                            quickly the filter settles (printed) and w from 1 at\n"
+        "                            v = 0.07 to 0 at v = 0.11;\n"
         "                            guided: nearest to S x max(3, 30 (v/0.28)^2)]\n"
         "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
         "                            [" << MD::internal::default_vertex_iterations << "; guided, local scheme "
@@ -603,7 +606,10 @@ int run(Options o)
             << (guided ? ", guided by patches" : "") << "\n"
             << "noise      level " << automatic.noise_level << " mean edge lengths, tail "
             << automatic.noise_tail << ", isolated outliers " << automatic.isolated_outliers
-            << " (estimated)\n"
+            << " (estimated)";
+  if(automatic.filter_decay >= 0)
+    report_out << "; filter decay " << automatic.filter_decay << " (measured)";
+  report_out << "\n"
             << "parameters guidance=" << (guided ? "patch" : "none")
             << (guidance_automatic ? " (automatic)" : "")
             << " sigma_s=" << sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))

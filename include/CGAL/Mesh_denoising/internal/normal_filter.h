@@ -11,6 +11,8 @@
 #include <CGAL/Mesh_denoising/internal/guidance.h>
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <cmath>
 #include <vector>
 
@@ -162,6 +164,21 @@ std::vector<T> input_weights(const Normal_field& field, const std::vector<Vec3>&
     exec);
 }
 
+// The iterations' single-precision normals, normalised again in double precision (zero where
+// they vanish): what iterate_local returns.
+inline void normalized_vec3s(const std::vector<Float4>& in, std::vector<Vec3>& out,
+                             const Execution& exec = {})
+{
+  resize_large(out, in.size());
+  for_blocks(exec, in.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+    {
+      Vec3 v = to_vec3(in[i]);
+      out[i] = normalize(v) ? v : Vec3{};
+    }
+  });
+}
+
 // Scheme I, Eq. 6: Jacobi iterations n_i <- normalize(sum_j omega_ij n_j) from the input normals,
 // with the range term of omega measured on the guidance `guide` (Zhang et al. 2015): the current
 // normals themselves for the plain filter of Zheng et al. (g = n), a patch guidance measured
@@ -176,10 +193,15 @@ std::vector<T> input_weights(const Normal_field& field, const std::vector<Vec3>&
 // precision, on normals padded to 16 bytes (fewer bytes and instructions per gathered neighbour);
 // the results are normalised again in double precision. A face whose weights sum to zero keeps
 // its normal. Returns false if cancelled.
+// `after`, if set, is called after each iteration with its number (from 1) and the normals
+// before and after it, in the precision the iterations run in.
+using Iteration_observer =
+  std::function<void(unsigned, const std::vector<Float4>&, const std::vector<Float4>&)>;
+
 inline bool iterate_local(const Normal_field& field, const std::vector<Local_weight>& w,
                           double sigma_s, unsigned iterations, bool recompute_weights,
                           const Guide& guide, std::vector<Vec3>& out, const Progress& progress,
-                          const Execution& exec = {})
+                          const Execution& exec = {}, const Iteration_observer* after = nullptr)
 {
   const Csr& nb = field.neighbors;
   const std::size_t n = nb.rows();
@@ -252,17 +274,12 @@ inline bool iterate_local(const Normal_field& field, const std::vector<Local_wei
       }
     });
     cur.swap(next);
+    if(after)
+      (*after)(it + 1, next, cur);
     if(!progress(double(it + 1) / double(iterations)))
       return false;
   }
-  resize_large(out, n);
-  for_blocks(exec, n, [&](std::size_t b, std::size_t e) {
-    for(std::size_t i = b; i < e; ++i)
-    {
-      Vec3 v = to_vec3(cur[i]);
-      out[i] = normalize(v) ? v : Vec3{};
-    }
-  });
+  normalized_vec3s(cur, out, exec);
   return true;
 }
 
@@ -369,40 +386,62 @@ inline bool filter_normals_local(const Normal_field& field, double sigma_s, doub
 
 // How quickly the plain filter settles on `field`: the area-weighted mean angle by which the
 // normals turn in iteration filter_decay_iteration over the mean angle they turn in the first,
-// with recomputed weights and the normals as their own guidance (the defaults' filter). Noise
-// on a piecewise smooth surface is gone in a few iterations and the filter then nearly stops
-// (0.03-0.045 at low noise on the benchmark's CAD models); on fine organic detail it keeps
-// eroding the detail (0.08-0.11), which wants fewer iterations at the same noise level
-// (automatic_normal_iterations). -1 where the first iteration turns nothing. The field's
-// normals are the input's again on return. Deterministic and the same for any number of
-// threads: the rows are independent and the sums run in face order.
+// with recomputed weights and the normals as their own guidance (the defaults' filter), over the
+// faces of `in_region` (all if empty). Noise on a piecewise smooth surface is gone in a few
+// iterations and the filter then nearly stops (0.03-0.045 at low noise on the benchmark's CAD
+// models); on fine organic detail it keeps eroding the detail (0.08-0.11), which wants fewer
+// iterations at the same noise level (automatic_normal_iterations). -1 where the first iteration
+// turns nothing. Deterministic and the same for any number of threads: the rows are independent
+// and the sums run in face order.
+// These iterations are the first ones of a run of the same filter, bit for bit: `kept` receives
+// the normals after each iteration of the ladder up to filter_decay_iteration (1, 2, 3 and 5),
+// as iterate_local would return them, so that such a run need not filter again.
 constexpr unsigned filter_decay_iteration = 5;
 
-inline double filter_decay(Normal_field& field, double sigma_s, double sigma_c,
-                           const Execution& exec = {})
+struct Filter_decay
 {
+  double decay = -1;
+  std::array<std::vector<Float4>, 3> early; // after iterations 1, 2 and 3
+  std::vector<Vec3> last;                   // after filter_decay_iteration, as iterate_local returns them
+  // iterate_local's result after `k` iterations, if kept (k in 1, 2, 3, 5); else empty
+  std::vector<Vec3> normals_after(unsigned k, const Execution& exec = {}) const
+  {
+    std::vector<Vec3> out;
+    if(k == filter_decay_iteration)
+      out = last;
+    else if(k >= 1 && k <= early.size() && !early[k - 1].empty())
+      normalized_vec3s(early[k - 1], out, exec);
+    return out;
+  }
+};
+
+inline Filter_decay filter_decay(const Normal_field& field, const std::vector<char>& in_region,
+                                 double sigma_s, double sigma_c, const Execution& exec = {})
+{
+  Filter_decay d;
   const std::vector<Local_weight> w = spatial_weights(field, sigma_c, exec);
-  std::vector<Vec3> input = field.normals, next;
-  auto turned = [&] { // area-weighted mean angle from field.normals to next
+  double first = 0, fifth = 0;
+  const Iteration_observer after = [&](unsigned k, const std::vector<Float4>& before,
+                                       const std::vector<Float4>& now) {
+    if(k <= d.early.size())
+      d.early[k - 1] = now;
+    if(k != 1 && k != filter_decay_iteration)
+      return;
     double sum = 0, area = 0;
-    for(std::size_t i = 0; i < next.size(); ++i)
+    for(std::size_t i = 0; i < now.size(); ++i)
     {
-      const Vec3& a = field.normals[i];
-      const Vec3& b = next[i];
+      if(!in_region.empty() && !in_region[i])
+        continue;
+      const Vec3 a = to_vec3(before[i]), b = to_vec3(now[i]);
       sum += field.areas[i] * std::atan2(std::sqrt(squared_length(cross(a, b))), dot(a, b));
       area += field.areas[i];
     }
-    return area > 0 ? sum / area : 0.0;
+    (k == 1 ? first : fifth) = area > 0 ? sum / area : 0.0;
   };
-  double first = 0, last = 0;
-  for(unsigned k = 1; k <= filter_decay_iteration; ++k)
-  {
-    iterate_local(field, w, sigma_s, 1, true, Guide{}, next, Progress{}, exec);
-    (k == 1 ? first : last) = turned();
-    field.normals.swap(next);
-  }
-  field.normals.swap(input);
-  return first > 0 ? last / first : -1.0;
+  iterate_local(field, w, sigma_s, filter_decay_iteration, true, Guide{}, d.last, Progress{}, exec,
+                &after);
+  d.decay = first > 0 ? fifth / first : -1.0;
+  return d;
 }
 
 } // namespace internal

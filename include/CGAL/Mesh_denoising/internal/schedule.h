@@ -71,6 +71,15 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
         if(!filter_progress(1.0))
           return false;
       }
+      else if(rounds == 1 && s.recompute_weights && guide.kind == Guide_kind::normals &&
+              p.filtered_iterations == iterations && iterations > 0)
+      {
+        // the automatic K's measurement ran these iterations already (filter_decay)
+        normals.swap(p.filtered);
+        std::vector<Vec3>().swap(p.filtered);
+        if(!filter_progress(1.0))
+          return false;
+      }
       else
       {
         std::vector<Local_weight> spatial; // measured on the current centroids

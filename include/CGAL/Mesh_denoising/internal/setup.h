@@ -237,6 +237,10 @@ struct Problem
   double radius = 0;  // of a radius neighbourhood
   Noise_estimate noise; // estimate_noise, where an automatic choice needed it (level -1: not)
   double decay = -1;    // filter_decay, where the automatic K needed it (-1: not measured)
+  // the plain filter's normals after `filtered_iterations` iterations (recomputed weights), kept
+  // from filter_decay where that is the automatic K (0: none)
+  std::vector<Vec3> filtered;
+  unsigned filtered_iterations = 0;
   bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
   Guide_kind guide_kind = Guide_kind::normals;
   std::vector<Vec3> guidance_field; // guidance_normal_map, unit vectors
@@ -438,9 +442,16 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
   {
     if(!s.iterations_given)
     {
+      Filter_decay d;
       if(decay_weight(p.noise.level) > 0)
-        p.decay = filter_decay(p.field, p.sigma_s, p.sigma_c, exec);
+        d = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
+      p.decay = d.decay;
       s.normal_iterations = automatic_normal_iterations(p.noise, s.strength, p.decay);
+      if(s.recompute_weights && !s.interleave)
+      {
+        p.filtered = d.normals_after(s.normal_iterations, exec);
+        p.filtered_iterations = p.filtered.empty() ? 0 : s.normal_iterations;
+      }
     }
   }
   else if(plain)
