@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
@@ -351,18 +352,15 @@ TEST_CASE(reader_rejects_what_it_cannot_use)
     const std::string points = "end_header\n0 0 0\n1 0 0\n0 1 0\n";
     CHECK(read_error(header + "uchar int vertex_indices\n" + points + "3 0 1 2\n", cli::Format::ply)
               .empty());
-    CHECK(contains(read_error(header + "uint int vertex_indices\n" + points + "4000000000 0 1 2\n",
-                              cli::Format::ply),
-                   "face 0, property 'vertex_indices': a list of 4000000000 items, more than"));
-    CHECK(contains(read_error(header + "int int vertex_indices\n" + points + "-1 0 1 2\n",
-                              cli::Format::ply),
-                   "a negative list length"));
-    CHECK(contains(read_error(header + "uchar int vertex_indices\n" + points + "300 0 1 2\n",
-                              cli::Format::ply),
-                   "a list length too large for its type"));
-    CHECK(contains(read_error(header + "uchar int vertex_indices\n" + points + "3 0 1 2.5\n",
-                              cli::Format::ply),
-                   "'2.5' is not a number of its type"));
+    for(const auto& [types, face, message] :
+        {std::tuple{"uint int", "4000000000 0 1 2",
+                    "face 0, property 'vertex_indices': a list of 4000000000 items, more than"},
+         std::tuple{"int int", "-1 0 1 2", "a negative list length"},
+         std::tuple{"uchar int", "300 0 1 2", "a list length too large for its type"},
+         std::tuple{"uchar int", "3 0 1 2.5", "'2.5' is not a number of its type"}})
+      CHECK(contains(read_error(header + types + " vertex_indices\n" + points + face + "\n",
+                                cli::Format::ply),
+                     message));
     // the same in binary: a length of 1.75e9 ints in a file of a hundred bytes
     std::string binary = header + "int int vertex_indices\n" + "end_header\n";
     binary.replace(binary.find("ascii"), 5, "binary_little_endian");
