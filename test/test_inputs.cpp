@@ -379,6 +379,13 @@ TEST_CASE(reader_rejects_what_it_cannot_use)
     CHECK(contains(read_error(binary, cli::Format::ply), "a list of 1750000000 items, more than"));
     binary.replace(binary.size() - 16, 4, "\x03\0\0\0", 4);
     CHECK(read_error(binary, cli::Format::ply).empty());
+    // cut short: the reader would take a length from past the end
+    CHECK(contains(read_error(binary.substr(0, binary.size() - 14), cli::Format::ply),
+                   "face 0, property 'vertex_indices': the file ends there"));
+    // a second format line, which the reader would ignore
+    std::string twice = binary;
+    twice.insert(twice.find("element"), "format ascii 1.0\n");
+    CHECK(contains(read_error(twice, cli::Format::ply), "unknown header line 'format ascii 1.0'"));
   }
   {
     // binary OFF (big-endian): a face that claims a billion vertices, then the same face right

@@ -364,18 +364,26 @@ inline bool is_number(const char* b, const char* e, bool real)
 // - the body: it allocates every list at the length the file gives, before reading the items, so
 //   that one corrupt length asks for gigabytes. Each length is therefore checked against what the
 //   rest of the file can hold, element by element; an ASCII value must also be one number, so that
-//   the walk reads the values CGAL's reader would. A file that ends early is left to the reader,
-//   which reports it.
+//   the walk reads the values CGAL's reader would. A file that ends before its last element is
+//   refused here too: the reader, reading a binary length past the end, would size the list by
+//   whatever its buffer held.
 inline void check_ply(std::istream& is, std::streamoff size, const std::string& name)
 {
   const std::streampos start = is.tellg();
   auto fail = [&](const std::string& why) {
     throw std::invalid_argument("cannot read " + name + ": not a valid PLY file (" + why + ")");
   };
-  std::string line;
-  if(!std::getline(is, line) || line.compare(0, 3, "ply") != 0)
+  // The header as CGAL's reader parses it (PLY_reader::init): the signature, the format on the
+  // second line whatever its first word, then a line per keyword, words split by spaces.
+  std::string line, word;
+  if(!std::getline(is, line) || !(std::istringstream(line) >> word) || word != "ply")
     fail("it does not start with 'ply'");
-  std::string format;
+  std::string format, version;
+  if(!std::getline(is, line) || !(std::istringstream(line) >> word >> format >> version) ||
+     word != "format")
+    fail("its second line is not 'format ...'");
+  if(format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+    fail("unknown format '" + format + "'");
   bool end = false;
   std::vector<ply::Element> elements;
   int coordinates = 0;
@@ -385,19 +393,16 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
     std::string keyword;
     if(!(words >> keyword) || keyword == "comment" || keyword == "obj_info")
       continue;
-    if(keyword == "format")
+    if(keyword == "element")
     {
-      words >> format;
-      if(format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        fail("unknown format '" + format + "'");
-    }
-    else if(keyword == "element")
-    {
+      // a count as `>> std::size_t` reads it whole: digits only
       ply::Element element;
-      double count = -1;
-      if(!(words >> element.name >> count) || !(count >= 0) || count > double(size))
+      std::string count;
+      if(!(words >> element.name >> count) || count.empty() || count.size() > 18 ||
+         !std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+         std::stoull(count) > std::uint64_t(size))
         fail("bad element line '" + line + "'");
-      element.count = std::size_t(count);
+      element.count = std::size_t(std::stoull(count));
       elements.push_back(std::move(element));
     }
     else if(keyword == "property")
@@ -443,7 +448,7 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
   }
   if(coordinates != 3)
     fail("the vertices need exactly one x, y and z");
-  if(format.empty() || !end)
+  if(!end)
     fail("incomplete header");
 
   // The body, walked as the reader will read it.
@@ -510,7 +515,7 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
         {
           std::uint64_t length = 0, unused = 0;
           if(!value(element, i, property, property.list, length))
-            return;
+            fail(where(element, i, property) + ": the file ends there");
           if(!property.list)
             continue;
           // an item needs at least its bytes, or a digit and a space
@@ -522,7 +527,7 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
                  " items, more than the rest of the file holds");
           for(std::uint64_t k = 0; k < length; ++k)
             if(!value(element, i, property, false, unused))
-              return;
+              fail(where(element, i, property) + ": the file ends there");
         }
   };
   walk();
