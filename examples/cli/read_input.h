@@ -104,6 +104,19 @@ inline bool is_binary_stl_size(std::uint32_t count, std::streamoff size)
   return size == 84 + 50 * std::streamoff(count);
 }
 
+// The bytes of `is` from where it stands to the end of a file of `size` bytes, read at once for
+// the checks below; empty where the position is not inside the file.
+inline std::string rest_of_stream(std::istream& is, std::streamoff size)
+{
+  const std::streamoff offset = is.tellg();
+  if(offset < 0 || offset > size)
+    return std::string();
+  std::string rest(std::size_t(size - offset), '\0');
+  is.read(&rest[0], std::streamsize(rest.size()));
+  rest.resize(std::size_t(is.gcount()));
+  return rest;
+}
+
 // The body of a binary OFF file, after its "OFF BINARY" line (the form CGAL writes): big-endian
 // 32-bit integers nv, nf, ne, nv vertices of three 32-bit floats, then per face its number of
 // vertices, their indices and a number of colour components followed by that many floats.
@@ -118,12 +131,7 @@ bool read_binary_off_body(std::istream& is, std::streamoff size, const std::stri
     throw std::invalid_argument("cannot read " + name + ": not a valid binary OFF file, or truncated (" +
                                 why + ")");
   };
-  const std::streamoff offset = is.tellg();
-  if(offset < 0 || offset > size)
-    fail("no data after the header");
-  std::string body(std::size_t(size - offset), '\0');
-  is.read(&body[0], std::streamsize(body.size()));
-  body.resize(std::size_t(is.gcount()));
+  const std::string body = rest_of_stream(is, size);
   std::size_t at = 0;
   auto left = [&] { return body.size() - at; }; // bytes
   auto word = [&]() { // the next big-endian 32-bit word
@@ -134,10 +142,11 @@ bool read_binary_off_body(std::istream& is, std::streamoff size, const std::stri
       v = (v << 8) | static_cast<unsigned char>(body[at++]);
     return v;
   };
-  auto count = [&](const std::string& what, std::size_t bytes_each) {
+  // `what` names the count, only if it is refused (it is called per face)
+  auto count = [&](auto&& what, std::size_t bytes_each) {
     const std::int32_t n = static_cast<std::int32_t>(word());
     if(n < 0 || std::uint64_t(n) * bytes_each > left())
-      fail(what + ": " + std::to_string(n) + ", more than the rest of the file holds");
+      fail(std::string(what()) + ": " + std::to_string(n) + ", more than the rest of the file holds");
     return std::size_t(n);
   };
   auto real = [&]() {
@@ -146,8 +155,8 @@ bool read_binary_off_body(std::istream& is, std::streamoff size, const std::stri
     std::memcpy(&x, &bits, 4);
     return double(x);
   };
-  const std::size_t nv = count("the number of vertices", 12);
-  const std::size_t nf = count("the number of faces", 0);
+  const std::size_t nv = count([] { return "the number of vertices"; }, 12);
+  const std::size_t nf = count([] { return "the number of faces"; }, 0);
   word(); // the number of edges, unused
   if(nv * 12 + nf * 8 > left())
     fail("its header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
@@ -163,7 +172,7 @@ bool read_binary_off_body(std::istream& is, std::streamoff size, const std::stri
   polygons.reserve(nf);
   for(std::size_t f = 0; f < nf; ++f)
   {
-    Polygon p(count("the number of vertices of face " + std::to_string(f), 4));
+    Polygon p(count([f] { return "the number of vertices of face " + std::to_string(f); }, 4));
     for(auto& v : p)
     {
       v = word();
@@ -171,7 +180,7 @@ bool read_binary_off_body(std::istream& is, std::streamoff size, const std::stri
         fail("face " + std::to_string(f) + " has a vertex index that is not one of the " +
              std::to_string(nv) + " vertices");
     }
-    at += 4 * count("the number of colour components of face " + std::to_string(f), 4);
+    at += 4 * count([f] { return "the number of colour components of face " + std::to_string(f); }, 4);
     polygons.push_back(std::move(p));
   }
   return true;
@@ -417,20 +426,23 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
       if(type == "list")
       {
         std::string count_type, item_type;
-        if(!(words >> count_type >> item_type >> property.name) || !ply::type_named(count_type) ||
-           !ply::type_named(item_type) || ply::type_named(count_type)->real)
+        std::optional<ply::Type> count, item;
+        if(!(words >> count_type >> item_type >> property.name) ||
+           !(count = ply::type_named(count_type)) || !(item = ply::type_named(item_type)) ||
+           count->real)
           fail("bad property line '" + line + "'");
         property.list = true;
-        property.count = *ply::type_named(count_type);
-        property.item = *ply::type_named(item_type);
+        property.count = *count;
+        property.item = *item;
         if(element.name == "face" && property.item.real)
           fail("face indices of a floating-point type");
       }
       else
       {
-        if(!(words >> property.name) || !ply::type_named(type))
+        const std::optional<ply::Type> item = ply::type_named(type);
+        if(!(words >> property.name) || !item)
           fail("bad property line '" + line + "'");
-        property.item = *ply::type_named(type);
+        property.item = *item;
         if(element.name == "vertex" &&
            (property.name == "x" || property.name == "y" || property.name == "z"))
         {
@@ -452,27 +464,22 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
     fail("incomplete header");
 
   // The body, walked as the reader will read it.
-  const std::streamoff offset = is.tellg();
-  if(offset < 0 || offset > size)
-    fail("incomplete header");
-  std::string body(std::size_t(size - offset), '\0');
-  is.read(&body[0], std::streamsize(body.size()));
-  body.resize(std::size_t(is.gcount()));
+  const std::string body = rest_of_stream(is, size);
   const char* p = body.data();
   const char* const e = p + body.size();
   const bool ascii = format == "ascii", big_endian = format == "binary_big_endian";
   auto where = [&](const ply::Element& element, std::size_t i, const ply::Property& property) {
     return element.name + " " + std::to_string(i) + ", property '" + property.name + "'";
   };
-  // Steps over one value of `property` of item `i` of `element`: false where the file ends. A list
-  // length is returned in `length`.
+  // Steps over one value of `property` of item `i` of `element`; a list length is returned.
   auto value = [&](const ply::Element& element, std::size_t i, const ply::Property& property,
-                   bool is_length, std::uint64_t& length) {
+                   bool is_length) {
     const ply::Type& type = is_length ? property.count : property.item;
+    std::uint64_t length = 0;
     if(!ascii)
     {
       if(e - p < type.bytes)
-        return false;
+        fail(where(element, i, property) + ": the file ends there");
       if(is_length)
       {
         std::uint64_t v = 0;
@@ -484,12 +491,12 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
         length = v;
       }
       p += type.bytes;
-      return true;
+      return length;
     }
     while(p != e && std::isspace(static_cast<unsigned char>(*p)))
       ++p;
     if(p == e)
-      return false;
+      fail(where(element, i, property) + ": the file ends there");
     const char* b = p;
     while(p != e && !std::isspace(static_cast<unsigned char>(*p)))
       ++p;
@@ -501,36 +508,28 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
     {
       if(*b == '-')
         fail(where(element, i, property) + ": a negative list length");
-      length = 0;
       for(const char* c = (*b == '+') ? b + 1 : b; c != p; ++c)
         if((length = length * 10 + std::uint64_t(*c - '0')) > ply::largest(type))
           fail(where(element, i, property) + ": a list length too large for its type");
     }
-    return true;
+    return length;
   };
-  auto walk = [&] {
-    for(const ply::Element& element : elements)
-      for(std::size_t i = 0; i < element.count; ++i)
-        for(const ply::Property& property : element.properties)
-        {
-          std::uint64_t length = 0, unused = 0;
-          if(!value(element, i, property, property.list, length))
-            fail(where(element, i, property) + ": the file ends there");
-          if(!property.list)
-            continue;
-          // an item needs at least its bytes, or a digit and a space
-          const std::uint64_t room =
-              ascii ? std::uint64_t(e - p + 1) / 2
-                    : std::uint64_t(e - p) / std::uint64_t(property.item.bytes);
-          if(length > room)
-            fail(where(element, i, property) + ": a list of " + std::to_string(length) +
-                 " items, more than the rest of the file holds");
-          for(std::uint64_t k = 0; k < length; ++k)
-            if(!value(element, i, property, false, unused))
-              fail(where(element, i, property) + ": the file ends there");
-        }
-  };
-  walk();
+  for(const ply::Element& element : elements)
+    for(std::size_t i = 0; i < element.count; ++i)
+      for(const ply::Property& property : element.properties)
+      {
+        const std::uint64_t length = value(element, i, property, property.list);
+        if(!property.list)
+          continue;
+        // an item needs at least its bytes, or a digit and a space
+        const std::uint64_t room = ascii ? std::uint64_t(e - p + 1) / 2
+                                         : std::uint64_t(e - p) / std::uint64_t(property.item.bytes);
+        if(length > room)
+          fail(where(element, i, property) + ": a list of " + std::to_string(length) +
+               " items, more than the rest of the file holds");
+        for(std::uint64_t k = 0; k < length; ++k)
+          value(element, i, property, false);
+      }
   is.clear();
   is.seekg(start);
 }
