@@ -393,9 +393,10 @@ inline bool filter_normals_local(const Normal_field& field, double sigma_s, doub
 // iterations at the same noise level (automatic_normal_iterations). -1 where the first iteration
 // turns nothing. Deterministic and the same for any number of threads: the rows are independent
 // and the sums run in face order.
-// These iterations are the first ones of a run of the same filter, bit for bit: `kept` receives
+// These iterations are the first ones of a run of the same filter, bit for bit: the result keeps
 // the normals after each iteration of the ladder up to filter_decay_iteration (1, 2, 3 and 5),
-// as iterate_local would return them, so that such a run need not filter again.
+// from which normals_after gives them as iterate_local would return them, so that such a run
+// need not filter again.
 constexpr unsigned filter_decay_iteration = 5;
 
 struct Filter_decay

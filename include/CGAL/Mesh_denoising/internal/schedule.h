@@ -71,10 +71,10 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
         if(!filter_progress(1.0))
           return false;
       }
-      else if(rounds == 1 && s.recompute_weights && guide.kind == Guide_kind::normals &&
-              p.filtered_iterations == iterations && iterations > 0)
+      else if(p.filtered_iterations == iterations && !p.filtered.empty())
       {
-        // the automatic K's measurement ran these iterations already (filter_decay)
+        // the automatic K's measurement ran these iterations already (filter_decay; kept by
+        // resolve_automatic only where they are this filter's, once, with recomputed weights)
         normals.swap(p.filtered);
         std::vector<Vec3>().swap(p.filtered);
         if(!filter_progress(1.0))
