@@ -130,6 +130,16 @@ void check_noisy_pair(const std::string& name, const Mesh& noisy, const Mesh& tr
                  MD::Scheme::local, 0.4, 0.4);
 }
 
+// The noise estimate that automatic_parameters reported, as the K rule takes it.
+MD::internal::Noise_estimate noise_of(const MD::Automatic_parameters& a)
+{
+  MD::internal::Noise_estimate n;
+  n.level = a.noise_level;
+  n.tail = a.noise_tail;
+  n.isolated = a.isolated_outliers;
+  return n;
+}
+
 bool have_shared_data()
 {
   if(std::filesystem::exists(shared + "/noisy/fandisk_gd-0.3.obj"))
@@ -1669,10 +1679,7 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
     CHECK(std::abs(b.filter_decay / a.filter_decay - 1) < 1e-4 &&
           b.number_of_iterations == a.number_of_iterations);
     CHECK(c.filter_decay == a.filter_decay && c.number_of_iterations == a.number_of_iterations);
-    MD::internal::Noise_estimate n;
-    n.level = a.noise_level;
-    n.tail = a.noise_tail;
-    n.isolated = a.isolated_outliers;
+    const MD::internal::Noise_estimate n = noise_of(a);
     CHECK(a.number_of_iterations == MD::internal::automatic_normal_iterations(n, 1.0, a.filter_decay));
     CHECK(a.number_of_iterations > MD::internal::automatic_normal_iterations(n, 1.0));
     // the run reuses the measurement's iterations: the same bits as K given by hand, on any
@@ -1792,10 +1799,7 @@ TEST_CASE(low_noise_iterations_follow_the_filter_decay)
     Mesh noisy = truth;
     MD::add_noise(noisy, MD::Noise::gaussian, 0.1, seed);
     const MD::Automatic_parameters a = MD::automatic_parameters(noisy, plain);
-    MD::internal::Noise_estimate n;
-    n.level = a.noise_level;
-    n.tail = a.noise_tail;
-    n.isolated = a.isolated_outliers;
+    const MD::internal::Noise_estimate n = noise_of(a);
     const unsigned level_alone = MD::internal::automatic_normal_iterations(n, 1.0);
     Mesh with_decay = noisy, without = noisy;
     CHECK(MD::denoise_mesh(with_decay, plain));
