@@ -163,14 +163,15 @@ constexpr unsigned tangential_every = 2; // the iterations it is taken in: every
 // faces the same test clears one by one (from the squared heights in `records`).
 constexpr double tangential_margin = 0.5;
 
-// What the tangential term's iterations gather per face besides g_j (see update_vertices):
-// c_j - o, and for each corner the square of its height over the opposite edge along the target
-// normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal). The
-// gathers bound these iterations; both arrays are prefetched. (Measured on nefertiti-100k: g_j
-// and these in one 64-byte record per face, aligned on cache lines, made the guided call 13%
-// faster and raised its peak memory from 70 to 92 MB.)
-struct Tangential_face
+// What the tangential term's iterations gather per face (see update_vertices): g_j, c_j - o,
+// and for each corner the square of its height over the opposite edge along the target normal,
+// n . 2A / |opposite edge| (+inf for a face folded against its target normal). The gathers
+// bound these iterations, so the three are one record of a cache line, prefetched. (Measured on
+// nefertiti-100k, the vertex passes of these iterations: 4.4 ms each with g_j in an array of
+// its own, 3.5 ms with this record.)
+struct alignas(64) Tangential_face
 {
+  Vec3 g;
   Vec3 c;
   std::array<float, 3> height;
 };
@@ -359,13 +360,16 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       {
         const auto& t = m.faces[f];
         const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
-        g[f] = dot(normals[f], cf) * normals[f];
-        if(tangential_now)
+        const Vec3 gf = dot(normals[f], cf) * normals[f];
+        if(!tangential_now)
+          g[f] = gf;
+        else
         {
           // the edges opposite the corners 2, 0 and 1
           const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
           const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
           Tangential_face& r = tf[f];
+          r.g = gf;
           r.c = cf;
           if(f0 > 0)
             r.height = {float(f0 * f0 / squared_length(e1)), float(f0 * f0 / squared_length(e2)),
@@ -378,8 +382,9 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
     if(!tangential_now)
       normal_pass();
     else
-      // The tangential term reads the positions of the ring (tangential_fraction), so the steps
-      // are applied after the pass.
+      // The tangential term reads the positions of the ring (tangential_fraction), so the new
+      // positions go to `step` (the steps themselves where they are to be limited first), which
+      // then trades places with x.
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
         for(std::size_t v = begin; v < end; ++v)
         {
@@ -391,14 +396,10 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
             {
               if(k + prefetch_ahead < incidences)
-              {
-                const Index ahead = m.vertex_faces.items[k + prefetch_ahead];
-                prefetch(&g[ahead]);
-                prefetch(&tf[ahead]);
-              }
+                prefetch(&tf[m.vertex_faces.items[k + prefetch_ahead]]);
               const Index f = m.vertex_faces.items[k];
               const Tangential_face& r = tf[f];
-              s += g[f];
+              s += r.g;
               sc += r.c;
               lowest = std::min(lowest, double(r.height[corner[k]]));
             }
@@ -419,13 +420,22 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             else
               d += tangential_fraction(m, normals, x, corner, tf, Index(v), dt) * dt;
           }
-          step[v] = d;
+          if(u.prevent_inversions)
+            step[v] = d;
+          else
+          {
+            Vec3 y = x[v] + d;
+            if(bounded)
+              keep_within(y, input[v], u.maximum_displacement);
+            step[v] = y;
+          }
         }
       });
-    if(u.prevent_inversions || tangential_now)
+    if(tangential_now && !u.prevent_inversions)
+      x.swap(step);
+    if(u.prevent_inversions)
     {
-      if(u.prevent_inversions)
-        limit_steps(m, x, step);
+      limit_steps(m, x, step);
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
         for(std::size_t v = begin; v < end; ++v)
         {
