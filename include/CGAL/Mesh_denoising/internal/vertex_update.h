@@ -166,20 +166,21 @@ constexpr double tangential_margin = 0.5;
 // What the tangential term's iterations gather per face (see update_vertices): g_j, c_j - o,
 // and for each corner the square of its height over the opposite edge along the target normal,
 // n . 2A / |opposite edge| (+inf for a face folded against its target normal). The gathers
-// bound these iterations, so the three are one record of a cache line, prefetched. (Measured on
-// nefertiti-100k, the vertex passes of these iterations: 4.4 ms each with g_j in an array of
-// its own, 3.5 ms with this record.)
-struct alignas(64) Tangential_face
+// bound these iterations, so the three are one record of a cache line (Cache_line_records),
+// prefetched. (Measured on nefertiti-100k, the vertex passes of these iterations: 4.4 ms each
+// with g_j in an array of its own, 3.5 ms with this record, 4.5 ms with it off the cache lines.)
+struct Tangential_face
 {
   Vec3 g;
   Vec3 c;
   std::array<float, 3> height;
+  float unused = 0; // pads the record to 64 bytes
 };
 
 inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& normals,
                                   const std::vector<Vec3>& x,
                                   const std::vector<unsigned char>& corner,
-                                  const std::vector<Tangential_face>& records, Index v,
+                                  const Cache_line_records<Tangential_face>& records, Index v,
                                   const Vec3& dt)
 {
   const double dt2 = squared_length(dt);
@@ -294,7 +295,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   // fresh memory (on the machine of the benchmark pages, a page touched for the first time costs
   // about 11 microseconds: 13 MB in 37 ms)
   std::vector<Vec3> g, step;
-  std::vector<Tangential_face> tf; // with the tangential term
+  Cache_line_records<Tangential_face> tf; // with the tangential term
   const Index incidences = Index(m.vertex_faces.items.size()); // for the prefetches
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
   // of each iteration that projects on it (zero for a vertex on no crease line)
@@ -307,7 +308,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   };
   resize_large(g, nf);
   if(tangential)
-    resize_large(tf, nf);
+    tf = Cache_line_records<Tangential_face>(nf);
   if(u.prevent_inversions || tangential)
     resize_large(step, nv);
   // The normal term's step of vertex v from the sum s of g over its faces.
@@ -368,14 +369,12 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
           // the edges opposite the corners 2, 0 and 1
           const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
           const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
-          Tangential_face& r = tf[f];
-          r.g = gf;
-          r.c = cf;
-          if(f0 > 0)
-            r.height = {float(f0 * f0 / squared_length(e1)), float(f0 * f0 / squared_length(e2)),
-                        float(f0 * f0 / squared_length(e0))};
-          else
-            r.height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
+          const std::array<float, 3> height =
+            f0 > 0 ? std::array<float, 3>{float(f0 * f0 / squared_length(e1)),
+                                          float(f0 * f0 / squared_length(e2)),
+                                          float(f0 * f0 / squared_length(e0))}
+                   : std::array<float, 3>{HUGE_VALF, HUGE_VALF, HUGE_VALF};
+          ::new(tf.place(f)) Tangential_face{gf, cf, height};
         }
       }
     });
