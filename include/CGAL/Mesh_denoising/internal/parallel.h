@@ -192,7 +192,7 @@ private:
 // unconstructed: the caller constructs each record where it writes it (placement new), before
 // it is read. Not a std::vector of an alignas(64) type: that goes through the aligned operator
 // new, and glibc takes such large blocks from the heap with padding (measured on
-// nefertiti-100k: 7.7 MB more peak memory than the same 6.4 MB of records unaligned).
+// nefertiti-100k with build/bin/scaling, the plain scheme: a peak of 59.9 MB against 54.1 MB).
 template <typename T>
 class Cache_line_records
 {
