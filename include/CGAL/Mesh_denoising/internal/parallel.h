@@ -22,7 +22,6 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <new>
 #include <type_traits>
 #include <vector>
 
@@ -186,36 +185,6 @@ public:
 private:
   std::unique_ptr<T[]> m_data;
   std::size_t m_size;
-};
-
-// Storage for n records of one cache line each (64 bytes), aligned on cache lines, left
-// unconstructed: the caller constructs each record where it writes it (placement new), before
-// it is read. Not a std::vector of an alignas(64) type: that goes through the aligned operator
-// new, and glibc takes such large blocks from the heap with padding (measured on
-// nefertiti-100k with build/bin/scaling, the plain scheme: a peak of 59.9 MB against 54.1 MB).
-template <typename T>
-class Cache_line_records
-{
-  static_assert(sizeof(T) == 64 && alignof(T) <= 64 && std::is_trivially_destructible<T>::value,
-                "one trivially destructible record of a cache line");
-
-public:
-  Cache_line_records() = default;
-  explicit Cache_line_records(std::size_t n) : m_bytes(new unsigned char[n * 64 + 64])
-  {
-    const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(m_bytes.get());
-    m_first = reinterpret_cast<T*>(m_bytes.get() + ((64 - at % 64) % 64));
-    advise_huge_pages(m_first, n * 64);
-  }
-  // the storage of record i (constructed or not)
-  void* place(std::size_t i) { return m_first + i; }
-  // record i, once constructed
-  T& operator[](std::size_t i) { return *std::launder(m_first + i); }
-  const T& operator[](std::size_t i) const { return *std::launder(m_first + i); }
-
-private:
-  std::unique_ptr<unsigned char[]> m_bytes;
-  T* m_first = nullptr;
 };
 
 } // namespace internal

@@ -163,24 +163,23 @@ constexpr unsigned tangential_every = 2; // the iterations it is taken in: every
 // faces the same test clears one by one (from the squared heights in `records`).
 constexpr double tangential_margin = 0.5;
 
-// What the tangential term's iterations gather per face (see update_vertices): g_j, c_j - o,
-// and for each corner the square of its height over the opposite edge along the target normal,
-// n . 2A / |opposite edge| (+inf for a face folded against its target normal). The gathers
-// bound these iterations, so the three are one record of a cache line (Cache_line_records),
-// prefetched. (Measured on nefertiti-100k, the vertex passes of these iterations: 4.4 ms each
-// with g_j in an array of its own, 3.5 ms with this record, 4.5 ms with it off the cache lines.)
+// What the tangential term's iterations gather per face besides g_j (see update_vertices):
+// c_j - o, and for each corner the square of its height over the opposite edge along the target
+// normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal). The
+// gathers bound these iterations; both arrays are prefetched. (Measured on nefertiti-100k: g_j
+// and these in one 64-byte record per face, aligned on cache lines, made the tangential vertex
+// passes 20% faster, and raised the guided call's peak memory by 5.7 MB, 2.4 MB of it the
+// records' own and the rest the allocator's; doc/results.md, "Fold-overs".)
 struct Tangential_face
 {
-  Vec3 g;
   Vec3 c;
   std::array<float, 3> height;
-  float unused = 0; // pads the record to 64 bytes
 };
 
 inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& normals,
                                   const std::vector<Vec3>& x,
                                   const std::vector<unsigned char>& corner,
-                                  const Cache_line_records<Tangential_face>& records, Index v,
+                                  const std::vector<Tangential_face>& records, Index v,
                                   const Vec3& dt)
 {
   const double dt2 = squared_length(dt);
@@ -295,7 +294,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   // fresh memory (on the machine of the benchmark pages, a page touched for the first time costs
   // about 11 microseconds: 13 MB in 37 ms)
   std::vector<Vec3> g, step;
-  Cache_line_records<Tangential_face> tf; // with the tangential term
+  std::vector<Tangential_face> tf; // with the tangential term
   const Index incidences = Index(m.vertex_faces.items.size()); // for the prefetches
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
   // of each iteration that projects on it (zero for a vertex on no crease line)
@@ -308,7 +307,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   };
   resize_large(g, nf);
   if(tangential)
-    tf = Cache_line_records<Tangential_face>(nf);
+    resize_large(tf, nf);
   if(u.prevent_inversions || tangential)
     resize_large(step, nv);
   // The normal term's step of vertex v from the sum s of g over its faces.
@@ -361,20 +360,19 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       {
         const auto& t = m.faces[f];
         const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
-        const Vec3 gf = dot(normals[f], cf) * normals[f];
-        if(!tangential_now)
-          g[f] = gf;
-        else
+        g[f] = dot(normals[f], cf) * normals[f];
+        if(tangential_now)
         {
           // the edges opposite the corners 2, 0 and 1
           const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
           const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
-          const std::array<float, 3> height =
-            f0 > 0 ? std::array<float, 3>{float(f0 * f0 / squared_length(e1)),
-                                          float(f0 * f0 / squared_length(e2)),
-                                          float(f0 * f0 / squared_length(e0))}
-                   : std::array<float, 3>{HUGE_VALF, HUGE_VALF, HUGE_VALF};
-          ::new(tf.place(f)) Tangential_face{gf, cf, height};
+          Tangential_face& r = tf[f];
+          r.c = cf;
+          if(f0 > 0)
+            r.height = {float(f0 * f0 / squared_length(e1)), float(f0 * f0 / squared_length(e2)),
+                        float(f0 * f0 / squared_length(e0))};
+          else
+            r.height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
         }
       }
     });
@@ -395,10 +393,14 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
             {
               if(k + prefetch_ahead < incidences)
-                prefetch(&tf[m.vertex_faces.items[k + prefetch_ahead]]);
+              {
+                const Index ahead = m.vertex_faces.items[k + prefetch_ahead];
+                prefetch(&g[ahead]);
+                prefetch(&tf[ahead]);
+              }
               const Index f = m.vertex_faces.items[k];
               const Tangential_face& r = tf[f];
-              s += r.g;
+              s += g[f];
               sc += r.c;
               lowest = std::min(lowest, double(r.height[corner[k]]));
             }
