@@ -407,11 +407,12 @@ inline void check_ply(std::istream& is, std::streamoff size, const std::string& 
       // a count as `>> std::size_t` reads it whole: digits only
       ply::Element element;
       std::string count;
+      std::uint64_t n = 0;
       if(!(words >> element.name >> count) || count.empty() || count.size() > 18 ||
          !std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
-         std::stoull(count) > std::uint64_t(size))
+         (n = std::stoull(count)) > std::uint64_t(size))
         fail("bad element line '" + line + "'");
-      element.count = std::size_t(std::stoull(count));
+      element.count = std::size_t(n);
       elements.push_back(std::move(element));
     }
     else if(keyword == "property")

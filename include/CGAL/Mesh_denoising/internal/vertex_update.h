@@ -318,6 +318,13 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
                 a[6] * s.y - (a[1] * p.x + a[3] * p.y + a[4] * p.z),
                 a[6] * s.z - (a[2] * p.x + a[4] * p.y + a[5] * p.z)};
   };
+  // Vertex v's position after the step d, within the bound.
+  auto moved = [&](std::size_t v, const Vec3& d) {
+    Vec3 y = x[v] + d;
+    if(bounded)
+      keep_within(y, input[v], u.maximum_displacement);
+    return y;
+  };
   // An iteration of the normal term alone. Each vertex reads only its own position and the g of
   // this iteration, so the step can be applied in the same pass unless it is to be limited first.
   auto normal_pass = [&]() {
@@ -337,11 +344,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
         if(u.prevent_inversions)
           step[v] = d;
         else
-        {
-          x[v] += d;
-          if(bounded)
-            keep_within(x[v], input[v], u.maximum_displacement);
-        }
+          x[v] = moved(v, d);
       }
     });
   };
@@ -421,15 +424,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             else
               d += tangential_fraction(m, normals, x, corner, tf, Index(v), dt) * dt;
           }
-          if(u.prevent_inversions)
-            step[v] = d;
-          else
-          {
-            Vec3 y = x[v] + d;
-            if(bounded)
-              keep_within(y, input[v], u.maximum_displacement);
-            step[v] = y;
-          }
+          step[v] = u.prevent_inversions ? d : moved(v, d);
         }
       });
     if(tangential_now && !u.prevent_inversions)
@@ -439,11 +434,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       limit_steps(m, x, step);
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
         for(std::size_t v = begin; v < end; ++v)
-        {
-          x[v] += step[v];
-          if(bounded)
-            keep_within(x[v], input[v], u.maximum_displacement);
-        }
+          x[v] = moved(v, step[v]);
       });
     }
     if(!progress(double(it + 1) / double(u.iterations)))
