@@ -1643,6 +1643,42 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
         worst = std::max(worst, std::sqrt(CGAL::squared_distance(automatic.point(v), by_hand.point(v))));
       CHECK(worst == 0);
       CHECK(errors(automatic, truth).ev < 0.6 * errors(noisy, truth).ev);
+      // empty std::optional values count as not given, and chosen_parameters reports what the
+      // call chose: the same run and the same report as automatic_parameters
+      {
+        MD::Automatic_parameters chosen;
+        chosen.number_of_iterations = 12345;
+        Mesh forwarded = noisy;
+        CHECK(MD::denoise_mesh(forwarded, np.sigma_s(std::optional<double>())
+                                            .sigma_c(std::optional<double>())
+                                            .number_of_iterations(std::optional<long>())
+                                            .lambda(std::optional<double>())
+                                            .number_of_vertex_iterations(std::optional<int>())
+                                            .face_neighborhood(std::optional<MD::Face_neighborhood>())
+                                            .neighborhood_radius(std::optional<double>())
+                                            .interleave_vertex_updates(std::optional<bool>())
+                                            .maximum_displacement(std::optional<double>())
+                                            .chosen_parameters(&chosen)));
+        CHECK(same_points(forwarded, automatic));
+        CHECK(chosen.noise_level == a.noise_level && chosen.noise_tail == a.noise_tail &&
+              chosen.filter_decay == a.filter_decay && chosen.guidance == a.guidance &&
+              chosen.scheme == a.scheme && chosen.face_neighborhood == a.face_neighborhood &&
+              chosen.neighborhood_radius == a.neighborhood_radius && chosen.sigma_s == a.sigma_s &&
+              chosen.sigma_c == a.sigma_c && chosen.number_of_iterations == a.number_of_iterations &&
+              chosen.lambda == a.lambda &&
+              chosen.number_of_vertex_iterations == a.number_of_vertex_iterations &&
+              chosen.interleave_vertex_updates == a.interleave_vertex_updates &&
+              chosen.recompute_weights == a.recompute_weights &&
+              chosen.repair_fold_overs == a.repair_fold_overs);
+        // a std::optional that holds a value is that value, checked as such
+        Mesh held = noisy, plain_value = noisy;
+        CHECK(MD::denoise_mesh(held, np.number_of_iterations(std::optional<long>(2))
+                                       .sigma_s(std::optional<double>(0.5))));
+        CHECK(MD::denoise_mesh(plain_value, np.number_of_iterations(2).sigma_s(0.5)));
+        CHECK(same_points(held, plain_value));
+        CHECK_THROWS(MD::denoise_mesh(held, np.sigma_s(std::optional<double>(-1.0))), std::invalid_argument);
+        CHECK_THROWS(MD::denoise_mesh(held, np.number_of_iterations(std::optional<long>(-3))), std::invalid_argument);
+      }
       // strength: more smoothing for s > 1, less for s < 1
       const MD::Automatic_parameters more = MD::automatic_parameters(noisy, np.strength(2.0));
       const MD::Automatic_parameters less = MD::automatic_parameters(noisy, np.strength(0.5));

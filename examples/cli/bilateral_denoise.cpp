@@ -198,41 +198,32 @@ long parse_long(const std::string& flag, const std::string& s)
   return v;
 }
 
-// The settings the options and the method's defaults give; the widths and the radius, where the
-// user gives none, are measured on the mesh.
-struct Resolved
+// The neighbourhood the options and the method's defaults give.
+MD::Face_neighborhood neighborhood_of(const Options& o)
 {
-  MD::Face_neighborhood neighborhood;
-  long normal_iterations;
-  long vertex_iterations;
-  bool interleave;
-};
-
-Resolved resolve(const Options& o)
-{
-  // the library's own defaults for the method chosen
-  const MD::internal::Settings d =
-    MD::internal::read_settings(MD::parameters::guidance(o.guidance).scheme(o.scheme));
-  return {o.neighborhood.value_or(d.neighborhood),
-          o.normal_iterations.value_or(long(d.normal_iterations)),
-          o.vertex_iterations.value_or(long(d.vertex_iterations)),
-          o.interleave.value_or(d.interleave)};
+  return o.neighborhood.value_or(
+    MD::internal::read_settings(MD::parameters::guidance(o.guidance).scheme(o.scheme)).neighborhood);
 }
 
-auto parameters_of(const Options& o, const Resolved& r, double sigma_s, double sigma_c)
+// The library's parameters for the options: those the user did not give stay empty, and the
+// library chooses them for the mesh (and reports them through chosen_parameters).
+auto parameters_of(const Options& o, std::optional<double> max_displacement)
 {
   return MD::parameters::guidance(o.guidance)
     .scheme(o.scheme)
-    .sigma_s(sigma_s)
-    .sigma_c(sigma_c)
-    .face_neighborhood(r.neighborhood)
-    .number_of_iterations(r.normal_iterations)
-    .number_of_vertex_iterations(r.vertex_iterations)
+    .strength(o.strength)
+    .sigma_s(o.sigma_s)
+    .sigma_c(o.sigma_c)
+    .face_neighborhood(o.neighborhood)
+    .neighborhood_radius(o.radius)
+    .number_of_iterations(o.normal_iterations)
+    .number_of_vertex_iterations(o.vertex_iterations)
+    .lambda(o.lambda)
+    .interleave_vertex_updates(o.interleave)
     .recompute_weights(o.recompute_weights)
-    .interleave_vertex_updates(r.interleave)
     .repair_fold_overs(o.repair_fold_overs)
     .adaptive_sigma_c(o.adaptive_sigma_c)
-    .lambda(o.lambda.value_or(MD::internal::default_lambda)); // unset only when the options are checked
+    .maximum_displacement(max_displacement);
 }
 
 const char* name_of(MD::Face_neighborhood n)
@@ -326,12 +317,11 @@ std::optional<Options> parse(int argc, char** argv)
   }
   try
   {
-    const Resolved r = resolve(o);
-    MD::internal::read_settings(parameters_of(o, r, o.sigma_s.value_or(1.0), o.sigma_c.value_or(1.0)));
     if(o.radius && (!(*o.radius > 0) || !std::isfinite(*o.radius)))
       throw Usage_error("--radius must be positive and finite (got " + std::to_string(*o.radius) + ")");
-    if(o.radius && r.neighborhood != MD::Face_neighborhood::radius)
+    if(o.radius && neighborhood_of(o) != MD::Face_neighborhood::radius)
       throw Usage_error("--radius needs --neighborhood radius (or --guidance patch)");
+    MD::internal::read_settings(parameters_of(o, std::nullopt));
   }
   catch(const std::invalid_argument& e)
   {
@@ -579,67 +569,10 @@ int run(Options o)
     report_out << "mesh       " << num_vertices(mesh) << " vertices, " << num_faces(mesh)
               << " triangles\n";
 
-  t = Clock::now();
-  progress.stage("automatic parameters");
-  // what the library chooses for this mesh, the method first; each option given replaces its value
-  const bool guidance_automatic = o.guidance == MD::Guidance::automatic;
-  const MD::Automatic_parameters automatic = MD::automatic_parameters<Concurrency>(
-    mesh, MD::parameters::guidance(o.guidance).scheme(o.scheme).strength(o.strength));
-  o.guidance = automatic.guidance;
-  Resolved r = resolve(o);
-  const bool lambda_given = bool(o.lambda);
-  const bool guided = o.guidance != MD::Guidance::none;
-  const double sigma_s = o.sigma_s ? *o.sigma_s : automatic.sigma_s;
-  const double sigma_c = o.sigma_c ? *o.sigma_c : automatic.sigma_c;
-  if(!o.normal_iterations)
-    r.normal_iterations = long(automatic.number_of_iterations);
-  if(!o.lambda)
-    o.lambda = automatic.lambda;
-  const bool radius = r.neighborhood == MD::Face_neighborhood::radius;
-  const double radius_used =
-    o.radius ? *o.radius : MD::internal::guided_radius_factor * automatic.sigma_c;
-  const double t_sigma = seconds_since(t);
-  progress.clear();
-  const bool local = o.scheme == MD::Scheme::local;
-  report_out << std::defaultfloat << std::setprecision(6)
-            << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)")
-            << (guided ? ", guided by patches" : "") << "\n"
-            << "noise      level " << automatic.noise_level << " mean edge lengths, tail "
-            << automatic.noise_tail << ", isolated outliers " << automatic.isolated_outliers
-            << " (estimated)";
-  if(automatic.filter_decay >= 0)
-    report_out << "; filter decay " << automatic.filter_decay << " (measured)";
-  report_out << "\n"
-            << "parameters guidance=" << (guided ? "patch" : "none")
-            << (guidance_automatic ? " (automatic)" : "")
-            << " sigma_s=" << sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))
-            << " sigma_c=" << sigma_c << (o.sigma_c ? "" : " (automatic)")
-            << (o.adaptive_sigma_c && !radius && sigma_c > 0 ? " scaled by the local spacing" : "")
-            << " neighborhood=" << name_of(r.neighborhood);
-  if(radius)
-    report_out << " radius=" << radius_used << (o.radius ? "" : " (automatic)");
-  if(local)
-    report_out << " normal_iterations=" << r.normal_iterations
-              << (o.normal_iterations ? "" : " (automatic)")
-              << " recompute_weights=" << (o.recompute_weights ? "yes" : "no");
-  else
-    report_out << " lambda=" << *o.lambda << (lambda_given ? "" : " (automatic)");
-  report_out << " interleave=" << (r.interleave ? "yes" : "no")
-            << " vertex_iterations=" << r.vertex_iterations
-            << " repair_fold_overs=" << (o.repair_fold_overs ? "yes" : "no");
-  if(o.strength != 1)
-    report_out << " strength=" << o.strength;
-  double max_displacement = 0;
+  report_out << std::defaultfloat << std::setprecision(6);
+  std::optional<double> max_displacement;
   if(o.max_displacement)
-  {
-    max_displacement = *o.max_displacement;
-    if(o.max_displacement_in_mel)
-      max_displacement *= MD::mean_edge_length(mesh);
-    report_out << " max_displacement=" << max_displacement;
-    if(o.max_displacement_in_mel)
-      report_out << " (" << *o.max_displacement << " mean edge lengths)";
-  }
-  report_out << "\n";
+    max_displacement = *o.max_displacement * (o.max_displacement_in_mel ? MD::mean_edge_length(mesh) : 1.0);
   const std::size_t folded_before = MD::count_folded_faces(mesh);
   // the creases, on a lightly denoised copy (same indices), as constrained edges of `mesh`
   auto creases = mesh.add_property_map<Mesh::Edge_index, bool>("e:bilateral_denoise_crease", false).first;
@@ -662,29 +595,56 @@ int run(Options o)
               << std::defaultfloat << std::setprecision(6);
   }
 
-  // no two faces share an edge: the spatial term is irrelevant, any width will do
-  const auto common = parameters_of(o, r, sigma_s, sigma_c > 0 ? sigma_c : 1.0).callback(to_progress);
+  // One call: the library chooses what the options leave open, from this mesh, and reports it.
+  MD::Automatic_parameters a;
+  const auto np = parameters_of(o, max_displacement).chosen_parameters(&a).callback(to_progress);
   t = Clock::now();
   progress.stage("denoising");
-  auto with_creases = [&](const auto& np) {
-    if(o.crease_angle)
-      MD::denoise_mesh<Concurrency>(mesh, np.edge_is_constrained_map(creases).crease_motion(o.crease_motion));
-    else
-      MD::denoise_mesh<Concurrency>(mesh, np);
-  };
-  auto bounded = [&](const auto& np) {
-    if(max_displacement > 0)
-      with_creases(np.maximum_displacement(max_displacement));
-    else
-      with_creases(np);
-  };
-  if(radius && radius_used > 0)
-    bounded(common.neighborhood_radius(radius_used));
+  if(o.crease_angle)
+    MD::denoise_mesh<Concurrency>(mesh, np.edge_is_constrained_map(creases).crease_motion(o.crease_motion));
   else
-    bounded(common);
+    MD::denoise_mesh<Concurrency>(mesh, np);
   const double t_denoise = seconds_since(t);
   progress.clear();
   mesh.remove_property_map(creases);
+
+  const bool local = a.scheme == MD::Scheme::local;
+  const bool guided = a.guidance != MD::Guidance::none;
+  const bool radius = a.face_neighborhood == MD::Face_neighborhood::radius;
+  report_out << std::defaultfloat << std::setprecision(6)
+            << "scheme     " << (local ? "local (Scheme I)" : "global (Scheme II)")
+            << (guided ? ", guided by patches" : "") << "\n"
+            << "noise      level " << a.noise_level << " mean edge lengths, tail "
+            << a.noise_tail << ", isolated outliers " << a.isolated_outliers << " (estimated)";
+  if(a.filter_decay >= 0)
+    report_out << "; filter decay " << a.filter_decay << " (measured)";
+  report_out << "\n"
+            << "parameters guidance=" << (guided ? "patch" : "none")
+            << (o.guidance == MD::Guidance::automatic ? " (automatic)" : "")
+            << " sigma_s=" << a.sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))
+            << " sigma_c=" << a.sigma_c << (o.sigma_c ? "" : " (automatic)")
+            << (a.adaptive_sigma_c ? " scaled by the local spacing" : "")
+            << " neighborhood=" << name_of(a.face_neighborhood);
+  if(radius)
+    report_out << " radius=" << a.neighborhood_radius << (o.radius ? "" : " (automatic)");
+  if(local)
+    report_out << " normal_iterations=" << a.number_of_iterations
+              << (o.normal_iterations ? "" : " (automatic)")
+              << " recompute_weights=" << (a.recompute_weights ? "yes" : "no");
+  else
+    report_out << " lambda=" << a.lambda << (o.lambda ? "" : " (automatic)");
+  report_out << " interleave=" << (a.interleave_vertex_updates ? "yes" : "no")
+            << " vertex_iterations=" << a.number_of_vertex_iterations
+            << " repair_fold_overs=" << (a.repair_fold_overs ? "yes" : "no");
+  if(o.strength != 1)
+    report_out << " strength=" << o.strength;
+  if(max_displacement)
+  {
+    report_out << " max_displacement=" << *max_displacement;
+    if(o.max_displacement_in_mel)
+      report_out << " (" << *o.max_displacement << " mean edge lengths)";
+  }
+  report_out << "\n";
   std::size_t folded_after = 0;
   if(o.mark_folded) // written with the mesh as its face colours (Surface_mesh's "f:color")
   {
@@ -711,8 +671,8 @@ int run(Options o)
   const double t_write = seconds_since(t);
 
   report_out << std::fixed << std::setprecision(3)
-            << "time       read " << t_read << " s, automatic parameters " << t_sigma << " s, denoise "
-            << t_denoise << " s, write " << t_write << " s\n"
+            << "time       read " << t_read << " s, denoise " << t_denoise
+            << " s (the automatic parameters included), write " << t_write << " s\n"
             << "output     " << o.output << "\n";
   return 0;
 }

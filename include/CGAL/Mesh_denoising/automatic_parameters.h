@@ -49,6 +49,37 @@ struct Automatic_parameters
   double strength = 1; ///< the caller's `strength`, which scaled the amount of smoothing
 };
 
+namespace internal {
+
+// What automatic_parameters reports, from the settings and the problem read_resolved made (the
+// noise is measured here if no automatic choice needed it).
+inline Automatic_parameters parameters_used(const Settings& s, const Problem& p, const Execution& exec)
+{
+  Automatic_parameters a;
+  const Noise_estimate n = p.noise.level >= 0 ? p.noise : estimate_noise(p.mesh, exec);
+  a.noise_level = n.level;
+  a.noise_tail = n.tail;
+  a.isolated_outliers = n.isolated;
+  a.filter_decay = p.decay;
+  a.scheme = s.scheme;
+  a.guidance = s.guide == Guide_kind::patch ? Guidance::patch : Guidance::none;
+  a.face_neighborhood = s.neighborhood;
+  a.neighborhood_radius = s.neighborhood == Face_neighborhood::radius ? p.radius : 0.0;
+  a.sigma_s = p.sigma_s;
+  a.sigma_c = p.sigma_c;
+  a.adaptive_sigma_c = !p.field.spacing.empty();
+  a.number_of_iterations = s.normal_iterations;
+  a.lambda = s.lambda;
+  a.number_of_vertex_iterations = s.vertex_iterations;
+  a.interleave_vertex_updates = s.interleave;
+  a.recompute_weights = s.recompute_weights;
+  a.repair_fold_overs = s.repair_fold_overs;
+  a.strength = s.strength;
+  return a;
+}
+
+} // namespace internal
+
 /*!
   \ingroup PkgMeshDenoisingRef
 
@@ -124,28 +155,7 @@ Automatic_parameters automatic_parameters(const TriangleMesh& tm,
   const Guidance guidance = internal::resolve_guidance(tm, np, exec, read);
   const auto [s, p] =
     internal::read_resolved(tm, internal::with_guidance(np, guidance), exec, std::move(read));
-  Automatic_parameters a;
-  const internal::Noise_estimate n =
-    p.noise.level >= 0 ? p.noise : internal::estimate_noise(p.mesh, exec);
-  a.noise_level = n.level;
-  a.noise_tail = n.tail;
-  a.isolated_outliers = n.isolated;
-  a.filter_decay = p.decay;
-  a.scheme = s.scheme;
-  a.guidance = s.guide == internal::Guide_kind::patch ? Guidance::patch : Guidance::none;
-  a.face_neighborhood = s.neighborhood;
-  a.neighborhood_radius = s.neighborhood == Face_neighborhood::radius ? p.radius : 0.0;
-  a.sigma_s = p.sigma_s;
-  a.sigma_c = p.sigma_c;
-  a.adaptive_sigma_c = !p.field.spacing.empty();
-  a.number_of_iterations = s.normal_iterations;
-  a.lambda = s.lambda;
-  a.number_of_vertex_iterations = s.vertex_iterations;
-  a.interleave_vertex_updates = s.interleave;
-  a.recompute_weights = s.recompute_weights;
-  a.repair_fold_overs = s.repair_fold_overs;
-  a.strength = s.strength;
-  return a;
+  return internal::parameters_used(s, p, exec);
 }
 
 } // namespace Mesh_denoising

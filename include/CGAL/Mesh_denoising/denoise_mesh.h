@@ -22,6 +22,9 @@ bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execut
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
   auto [s, p] = read_resolved(tm, np, exec, std::move(read));
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::chosen_parameters_t>::value)
+    if(Automatic_parameters* chosen = get_parameter(np, internal_np::chosen_parameters))
+      *chosen = parameters_used(s, p, exec);
   auto solver = internal::choose_solver(np);
   std::vector<internal::Vec3> x, normals;
   if(!internal::denoise(p, s, solver, x, normals, internal::Progress{&p.callback}, exec))
@@ -81,11 +84,25 @@ bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execut
       \cgalParamType{a model of `WritablePropertyMap` from `face_descriptor` to a vector type}
       \cgalParamDefault{none}
     \cgalParamNEnd
+    \cgalParamNBegin{chosen_parameters}
+      \cgalParamDescription{if not null, receives every parameter the call runs with, as
+                            `automatic_parameters()` returns them, before the denoising starts:
+                            a caller that reports the automatic choices need not pay for them
+                            twice}
+      \cgalParamType{`Automatic_parameters*`}
+      \cgalParamDefault{`nullptr`}
+    \cgalParamNEnd
     \cgalParamNBegin{callback}
       \cgalParamDescription{progress in [0, 1] over both stages; returning `false` cancels, and
                             `tm` is then left unchanged}
     \cgalParamNEnd
   \cgalNamedParamsEnd
+
+  The parameters whose defaults depend on the method or on the mesh (`sigma_s`, `sigma_c`,
+  `lambda`, `number_of_iterations`, `number_of_vertex_iterations`, `face_neighborhood`,
+  `neighborhood_radius`, `interleave_vertex_updates`, `maximum_displacement`) also take a
+  `std::optional` of their type; an empty one counts as not given. A tool that forwards settings
+  its user may or may not have given then needs a single call (the command-line tool does this).
 
   \returns `false` if the callback cancelled the call, `true` otherwise.
   \pre `CGAL::is_triangle_mesh(tm)`; otherwise `std::invalid_argument` is thrown.

@@ -80,7 +80,8 @@ namespace internal_np {
   X(strength_t, strength, strength)                                            \
   X(maximum_displacement_t, maximum_displacement, maximum_displacement)       \
   X(crease_motion_t, crease_motion, crease_motion)                             \
-  X(folded_face_t, folded_face, folded_face_map)
+  X(folded_face_t, folded_face, folded_face_map)                              \
+  X(chosen_parameters_t, chosen_parameters, chosen_parameters)
 
 #define CGAL_MESH_DENOISING_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_DENOISING_PARAMETER_LIST(CGAL_MESH_DENOISING_DECLARE_TAG)

@@ -140,6 +140,28 @@ unsigned checked_count(const T& value, const char* name)
   return static_cast<unsigned>(value);
 }
 
+// A parameter's value as a T, if the caller gave one: a value, or a std::optional that holds
+// one. An empty std::optional counts as not given, so that a tool can forward its own optional
+// settings in one call, whatever its user gave.
+template <typename T>
+std::optional<T> given_value(const CGAL::internal_np::Param_not_found&)
+{
+  return std::nullopt;
+}
+template <typename T, typename V>
+std::optional<T> given_value(const std::optional<V>& v)
+{
+  return v ? std::optional<T>(static_cast<T>(*v)) : std::nullopt;
+}
+template <typename T, typename V>
+std::optional<T> given_value(const V& v)
+{
+  if constexpr(std::is_arithmetic<V>::value || std::is_enum<V>::value)
+    return static_cast<T>(v);
+  else
+    return static_cast<T>(CGAL::to_double(v));
+}
+
 // Reads and validates this package's parameters. The checks run in every build type.
 template <typename NamedParameters>
 Settings read_settings(const NamedParameters& np)
@@ -159,21 +181,34 @@ Settings read_settings(const NamedParameters& np)
                         : (guidance == Guidance::patch ? Guide_kind::patch : Guide_kind::normals);
   const bool guided = s.guide != Guide_kind::normals;
   s.scheme = choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local);
-  s.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_s), guided ? guided_sigma_s : 0.0);
-  s.sigma_c = choose_parameter(get_parameter(np, internal_np::sigma_c), 0.0);
+  // the parameters whose defaults depend on the method or the mesh (given_value)
+  const std::optional<double> sigma_s = given_value<double>(get_parameter(np, internal_np::sigma_s));
+  const std::optional<double> sigma_c = given_value<double>(get_parameter(np, internal_np::sigma_c));
+  const std::optional<double> lambda = given_value<double>(get_parameter(np, internal_np::lambda));
+  const std::optional<double> iterations =
+    given_value<double>(get_parameter(np, CGAL::internal_np::number_of_iterations));
+  const std::optional<double> vertex_iterations =
+    given_value<double>(get_parameter(np, internal_np::number_of_vertex_iterations));
+  const std::optional<Face_neighborhood> neighborhood =
+    given_value<Face_neighborhood>(get_parameter(np, internal_np::face_neighborhood));
+  const std::optional<bool> interleave =
+    given_value<bool>(get_parameter(np, internal_np::interleave_vertex_updates));
+  const std::optional<double> radius =
+    given_value<double>(get_parameter(np, internal_np::neighborhood_radius));
+  const std::optional<double> bound =
+    given_value<double>(get_parameter(np, internal_np::maximum_displacement));
+  s.sigma_s = sigma_s.value_or(guided ? guided_sigma_s : 0.0);
+  s.sigma_c = sigma_c.value_or(0.0);
   s.adaptive_sigma_c = choose_parameter(get_parameter(np, internal_np::adaptive_sigma_c),
                                         default_adaptive_sigma_c);
-  s.lambda = choose_parameter(get_parameter(np, internal_np::lambda), default_lambda);
-  s.neighborhood = choose_parameter(get_parameter(np, internal_np::face_neighborhood),
-                                    guided ? Face_neighborhood::radius : default_neighborhood);
-  s.normal_iterations = checked_count(
-    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
-                     guided ? guided_normal_iterations : default_normal_iterations),
-    "number_of_iterations");
+  s.lambda = lambda.value_or(default_lambda);
+  s.neighborhood = neighborhood.value_or(guided ? Face_neighborhood::radius : default_neighborhood);
+  s.normal_iterations =
+    checked_count(iterations.value_or(guided ? guided_normal_iterations : default_normal_iterations),
+                  "number_of_iterations");
   s.vertex_iterations = checked_count(
-    choose_parameter(get_parameter(np, internal_np::number_of_vertex_iterations),
-                     guided && s.scheme == Scheme::local ? guided_vertex_iterations
-                                                         : default_vertex_iterations),
+    vertex_iterations.value_or(guided && s.scheme == Scheme::local ? guided_vertex_iterations
+                                                                   : default_vertex_iterations),
     "number_of_vertex_iterations");
   s.recompute_weights = choose_parameter(get_parameter(np, internal_np::recompute_weights),
                                          default_recompute_weights);
@@ -182,32 +217,28 @@ Settings read_settings(const NamedParameters& np)
   s.repair_fold_overs = choose_parameter(get_parameter(np, internal_np::repair_fold_overs),
                                          default_repair_fold_overs);
   s.creases = choose_parameter(get_parameter(np, internal_np::crease_motion), Crease_motion::fit);
-  s.interleave = choose_parameter(get_parameter(np, internal_np::interleave_vertex_updates),
-                                  guided && s.scheme == Scheme::local);
+  s.interleave = interleave.value_or(guided && s.scheme == Scheme::local);
 
-  const bool sigma_s_given = !is_default_parameter<NamedParameters, internal_np::sigma_s_t>::value;
-  s.iterations_given =
-    !is_default_parameter<NamedParameters, CGAL::internal_np::number_of_iterations_t>::value;
-  s.lambda_given = !is_default_parameter<NamedParameters, internal_np::lambda_t>::value;
+  s.iterations_given = iterations.has_value();
+  s.lambda_given = lambda.has_value();
   s.strength = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::strength), 1.0));
   if(!(s.strength > 0) || !std::isfinite(s.strength) || s.strength > 100)
     bad_parameter("strength", "must be in (0, 100]", s.strength);
-  if(sigma_s_given && (!(s.sigma_s > 0) || !std::isfinite(s.sigma_s)))
+  if(sigma_s && (!(s.sigma_s > 0) || !std::isfinite(s.sigma_s)))
     bad_parameter("sigma_s", "must be positive and finite", s.sigma_s);
-  const bool sigma_c_given = !is_default_parameter<NamedParameters, internal_np::sigma_c_t>::value;
-  if(sigma_c_given && (!(s.sigma_c > 0) || !std::isfinite(s.sigma_c)))
+  if(sigma_c && (!(s.sigma_c > 0) || !std::isfinite(s.sigma_c)))
     bad_parameter("sigma_c", "must be positive and finite", s.sigma_c);
   if(!(s.lambda > 0 && s.lambda <= 1))
     bad_parameter("lambda", "must be in (0, 1]", s.lambda);
-  if constexpr(!is_default_parameter<NamedParameters, internal_np::maximum_displacement_t>::value)
+  if(bound)
   {
-    s.maximum_displacement = CGAL::to_double(get_parameter(np, internal_np::maximum_displacement));
+    s.maximum_displacement = *bound;
     if(!(s.maximum_displacement > 0) || !std::isfinite(s.maximum_displacement))
       bad_parameter("maximum_displacement", "must be positive and finite", s.maximum_displacement);
   }
-  if constexpr(!is_default_parameter<NamedParameters, internal_np::neighborhood_radius_t>::value)
+  if(radius)
   {
-    s.neighborhood_radius = CGAL::to_double(get_parameter(np, internal_np::neighborhood_radius));
+    s.neighborhood_radius = *radius;
     if(!(s.neighborhood_radius > 0) || !std::isfinite(s.neighborhood_radius))
       bad_parameter("neighborhood_radius", "must be positive and finite", s.neighborhood_radius);
     if(s.neighborhood != Face_neighborhood::radius)
