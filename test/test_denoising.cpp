@@ -1818,9 +1818,11 @@ Mesh uneven_cap()
 // the large faces (their neighbours lie several widths away); scaling it by the local spacing
 // smooths them as the small ones. On the locally refined cylinder of the shared data at 0.1 mel
 // of Gaussian noise, Scheme I's defaults measured 0.0484 mel with one width and 0.0341 adaptive
-// (doc/results.md, "Adaptive sigma_c"); checked below, both schemes below 0.8 times. Here, on a
-// cap whose faces grow 20-fold towards the rim, the contract: a given width is scaled the same,
-// off by default, and a radius neighbourhood keeps one width.
+// (doc/results.md, "Adaptive sigma_c"); checked below, both schemes below 0.8 times, and the
+// defaults choose it there. Here, on a cap whose faces grow 20-fold towards the rim, the
+// contract: a given width is scaled the same, the defaults choose from the spacing (on for this
+// cap, most of whose area is in its large faces; off on an even mesh), and a radius
+// neighbourhood keeps one width.
 // At low noise the level alone cannot tell fine organic detail from a CAD model: the filter's
 // decay gives the organic model fewer iterations and the CAD model more, and each comes out
 // closer to its ground truth than with the level's K alone.
@@ -1861,10 +1863,13 @@ TEST_CASE(adaptive_sigma_c_follows_the_spacing)
   for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
   {
     const auto np = params::scheme(scheme).guidance(MD::Guidance::none);
-    Mesh adaptive = noisy, uniform = noisy, given = noisy;
+    Mesh adaptive = noisy, uniform = noisy, given = noisy, automatic = noisy;
     CHECK(MD::denoise_mesh(adaptive, np.adaptive_sigma_c(true)));
-    CHECK(MD::denoise_mesh(uniform, np)); // off by default
-    CHECK(!MD::automatic_parameters(noisy, np).adaptive_sigma_c);
+    CHECK(MD::denoise_mesh(uniform, np.adaptive_sigma_c(false)));
+    CHECK(MD::denoise_mesh(automatic, np)); // chosen from the spacing: on, for this cap
+    CHECK(MD::automatic_parameters(noisy, np).adaptive_sigma_c && same_points(automatic, adaptive));
+    CHECK(!MD::automatic_parameters(noisy, np.adaptive_sigma_c(false)).adaptive_sigma_c);
+    CHECK(!MD::automatic_parameters(load(shipped + "/fandisk_noisy.off"), np).adaptive_sigma_c);
     const MD::Automatic_parameters a = MD::automatic_parameters(noisy, np.adaptive_sigma_c(true));
     CHECK(a.adaptive_sigma_c && a.sigma_c == MD::automatic_sigmas(noisy).sigma_c);
     CHECK(MD::denoise_mesh(given, np.adaptive_sigma_c(true).sigma_c(a.sigma_c)));
@@ -1900,9 +1905,11 @@ TEST_CASE(adaptive_sigma_c_on_a_refined_cylinder)
   for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
   {
     const auto np = params::scheme(scheme).guidance(MD::Guidance::none);
-    Mesh adaptive = refined, uniform = refined;
+    Mesh adaptive = refined, uniform = refined, automatic = refined;
     CHECK(MD::denoise_mesh(adaptive, np.adaptive_sigma_c(true)));
-    CHECK(MD::denoise_mesh(uniform, np));
+    CHECK(MD::denoise_mesh(uniform, np.adaptive_sigma_c(false)));
+    CHECK(MD::denoise_mesh(automatic, np)); // the defaults choose the adaptive width here
+    CHECK(same_points(automatic, adaptive));
     const double ea = errors(adaptive, truth).ev, eu = errors(uniform, truth).ev;
     std::cout << std::setprecision(4) << "  refined cylinder, "
               << (scheme == MD::Scheme::local ? "local " : "global") << ": E_v/mel "

@@ -61,7 +61,7 @@ struct Options
   std::optional<bool> interleave;
   bool recompute_weights = MD::internal::default_recompute_weights;
   bool repair_fold_overs = MD::internal::default_repair_fold_overs;
-  bool adaptive_sigma_c = MD::internal::default_adaptive_sigma_c;
+  std::optional<bool> adaptive_sigma_c; // unset: chosen from the mesh's spacing
   // --max-displacement: the bound, in mesh units or (in_mel) in mean edge lengths of the input
   std::optional<double> max_displacement;
   bool max_displacement_in_mel = false;
@@ -94,10 +94,14 @@ void print_help(std::ostream& os)
      << MD::internal::guided_sigma_s << "]\n"
         "  --sigma-c C               spatial width, in mesh units, > 0\n"
         "                            [automatic: mean centroid distance of edge-adjacent faces]\n"
-        "  --adaptive-sigma-c        each face's spatial width is sigma_c times its local\n"
+        "  --adaptive-sigma-c, --no-adaptive-sigma-c\n"
+        "                            each face's spatial width is sigma_c times its local\n"
         "                            spacing (its mean centroid distance to its neighbours\n"
         "                            against the mesh's; not with a radius neighbourhood), for\n"
-        "                            meshes whose faces differ much in size [off: one width]\n"
+        "                            meshes whose faces differ much in size, or one width\n"
+        "                            [automatic: adaptive where at least half of the area is in\n"
+        "                            faces spaced more than twice the mean centroid distance;\n"
+        "                            one width with --sigma-c]\n"
         "  --guidance none|patch|automatic\n"
         "                            range term on the normals (the bilateral filter of\n"
         "                            Zheng et al.) or on a patch guidance (guided filtering,\n"
@@ -271,6 +275,7 @@ std::optional<Options> parse(int argc, char** argv)
     else if(a == "--fixed-weights") o.recompute_weights = false;
     else if(a == "--keep-fold-overs") o.repair_fold_overs = false;
     else if(a == "--adaptive-sigma-c") o.adaptive_sigma_c = true;
+    else if(a == "--no-adaptive-sigma-c") o.adaptive_sigma_c = false;
     else if(a == "--creases")
     {
       const std::string v = value();
@@ -624,6 +629,7 @@ int run(Options o)
             << " sigma_s=" << a.sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))
             << " sigma_c=" << a.sigma_c << (o.sigma_c ? "" : " (automatic)")
             << (a.adaptive_sigma_c ? " scaled by the local spacing" : "")
+            << (a.adaptive_sigma_c && !o.adaptive_sigma_c ? " (automatic)" : "")
             << " neighborhood=" << name_of(a.face_neighborhood);
   if(radius)
     report_out << " radius=" << a.neighborhood_radius << (o.radius ? "" : " (automatic)");

@@ -134,8 +134,11 @@ Automatic_sigmas automatic_sigmas(const TriangleMesh& tm,
                             mesh whose faces differ much in size, one width smooths the small faces
                             far more than the large ones. If `false`, one width for every face, as
                             in the paper. A radius neighbourhood keeps one width.}
-      \cgalParamType{Boolean}
-      \cgalParamDefault{`false`}
+      \cgalParamType{Boolean, or a `std::optional` of it (empty: not given)}
+      \cgalParamDefault{chosen from the mesh where `sigma_c` is not given either: `true` if at
+                        least half of the area lies in faces spaced more than twice the mean
+                        centroid distance (a face's spacing taken as that of two equilateral
+                        faces of its area), `false` otherwise; `false` with a `sigma_c` given}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_iterations}
       \cgalParamDescription{number \f$ K \f$ of normal iterations}

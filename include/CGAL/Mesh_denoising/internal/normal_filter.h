@@ -93,6 +93,32 @@ inline std::vector<double> local_spacing(const Csr& rows, const std::vector<Vec3
   return spacing;
 }
 
+// The automatic choice of adaptive_sigma_c: whether at least half of the area of the faces that
+// have neighbours in `rows` lies in faces spaced more than twice the mesh's mean centroid
+// distance `mean_distance` (the width sigma_c of the paper), a face's spacing taken as the
+// centroid distance between two equilateral faces of its area, sqrt(4 A / (3 sqrt 3)): a face
+// is wide if A > 3 sqrt(3) mean_distance^2. The one width is then set by a minority of small
+// faces, and the faces that make most of the surface have their neighbours several widths away,
+// so they are barely smoothed (a locally refined mesh, a CAD tessellation). The two constants
+// say what the test means and were not fitted: on the benchmark's models the share is 0.91-0.93
+// on the locally refined cylinder and at most 0.15 on the others, raw scans and large meshes
+// included (doc/results.md, "Adaptive σ_c"). One pass over the areas, summed in face order.
+constexpr double uneven_spacing_ratio = 2.0, uneven_spacing_share = 0.5;
+inline bool uneven_spacing(const Csr& rows, const std::vector<double>& areas, double mean_distance)
+{
+  const double wide_area = 3.0 * std::sqrt(3.0) * uneven_spacing_ratio * uneven_spacing_ratio / 4.0 *
+                           mean_distance * mean_distance;
+  double wide = 0, total = 0;
+  for(std::size_t i = 0; i < rows.rows(); ++i)
+    if(rows.end(i) > rows.begin(i) && areas[i] > 0)
+    {
+      total += areas[i];
+      if(areas[i] > wide_area)
+        wide += areas[i];
+    }
+  return total > 0 && wide >= uneven_spacing_share * total;
+}
+
 // The local scheme keeps its weights in single precision, as precise as the exponentials they come
 // from, so that an iteration streams fewer bytes.
 using Local_weight = float;

@@ -98,6 +98,7 @@ struct Settings
   double sigma_s = 0; // 0: automatic
   double sigma_c = 0; // 0: automatic
   bool adaptive_sigma_c = default_adaptive_sigma_c; // sigma_c scaled by the local face spacing
+  bool adaptive_sigma_c_given = false; // if not, chosen from the mesh (uneven_spacing)
   double lambda = default_lambda;
   Face_neighborhood neighborhood = default_neighborhood;
   unsigned normal_iterations = default_normal_iterations;
@@ -199,8 +200,10 @@ Settings read_settings(const NamedParameters& np)
     given_value<double>(get_parameter(np, internal_np::maximum_displacement));
   s.sigma_s = sigma_s.value_or(guided ? guided_sigma_s : 0.0);
   s.sigma_c = sigma_c.value_or(0.0);
-  s.adaptive_sigma_c = choose_parameter(get_parameter(np, internal_np::adaptive_sigma_c),
-                                        default_adaptive_sigma_c);
+  const std::optional<bool> adaptive =
+    given_value<bool>(get_parameter(np, internal_np::adaptive_sigma_c));
+  s.adaptive_sigma_c = adaptive.value_or(default_adaptive_sigma_c);
+  s.adaptive_sigma_c_given = adaptive.has_value();
   s.lambda = lambda.value_or(default_lambda);
   s.neighborhood = neighborhood.value_or(guided ? Face_neighborhood::radius : default_neighborhood);
   s.normal_iterations =
@@ -392,9 +395,13 @@ void read_field(const TriangleMesh& tm, const Settings& s, const NamedParameters
   p.sigma_c = s.sigma_c > 0 ? s.sigma_c : e.mean_centroid_distance;
   if(!(p.sigma_c > 0))
     p.sigma_c = 1; // no two faces share an edge: the spatial term is irrelevant
-  // sigma_c follows the local face spacing (adaptive_sigma_c); a radius neighbourhood is one size
+  // sigma_c follows the local face spacing (adaptive_sigma_c; where the caller gives neither it
+  // nor sigma_c, if the spacing is uneven: uneven_spacing); a radius neighbourhood is one size
   // everywhere, and its width stays one too
-  else if(s.adaptive_sigma_c && !radius)
+  else if(!radius &&
+          (s.adaptive_sigma_c ||
+           (!s.adaptive_sigma_c_given && !(s.sigma_c > 0) &&
+            uneven_spacing(f.neighbors, f.areas, e.mean_centroid_distance))))
     f.spacing = local_spacing(f.neighbors, f.centroids, exec);
   if(radius)
   {
