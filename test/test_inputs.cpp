@@ -9,6 +9,7 @@
 #include <CGAL/Mesh_denoising/metrics.h>
 
 #include "../examples/cli/read_input.h"
+#include "../examples/cli/write_output.h"
 
 #include <cmath>
 #include <cstring>
@@ -549,6 +550,71 @@ TEST_CASE(holes_components_seams_and_pinched_vertices)
       interior_move = std::max(interior_move, std::sqrt(CGAL::squared_distance(w.point(v), whole.point(v))));
     }
     CHECK(interior_move > 1e-3);
+  }
+  return 0;
+}
+
+// The tool's OFF and OBJ writer: the positions read back bit for bit (the shortest decimal of each
+// double), through CGAL's readers and the tool's own, with the faces in order; face colours in
+// OFF; and the numbering skips removed vertices.
+TEST_CASE(writer_keeps_every_bit)
+{
+  Mesh m;
+  const double awkward[] = {1.0 / 3.0, -0.1, 1e-300, 2.2250738585072014e-308, 1e22,
+                            -123456.789012345678, 0.0, -0.0, 0.30000000000000004, 7.0};
+  std::vector<Mesh::Vertex_index> v;
+  Mesh::Vertex_index gone;
+  for(int i = 0; i < 12; ++i)
+  {
+    if(i == 5)
+      gone = m.add_vertex(Point(5, 5, 5)); // removed below: not written, the others numbered without it
+    v.push_back(m.add_vertex(Point(awkward[i % 10], awkward[(i + 3) % 10] + i, awkward[(i + 7) % 10] - i)));
+  }
+  for(int i = 0; i + 2 < 12; i += 2)
+    m.add_face(v[i], v[i + 1], v[i + 2]);
+  m.add_face(v[11], v[0], v[10]);
+  m.remove_vertex(gone);
+  auto colour = m.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
+  int k = 0;
+  for(auto f : faces(m))
+  {
+    colour[f] = CGAL::IO::Color(static_cast<unsigned char>(10 * k), 200, static_cast<unsigned char>(255 - k));
+    ++k;
+  }
+  Soup expected = soup_of(m); // raw indices: the ones after the removed vertex move down by one
+  for(auto& f : expected.faces)
+    for(std::size_t& i : f)
+      i -= i > std::size_t(gone) ? 1 : 0;
+  for(bool obj : {false, true})
+  {
+    std::ostringstream out;
+    CHECK(cli::write_ascii(out, m, obj));
+    const std::string text = out.str();
+    // CGAL's soup reader, then the tool's checked reader
+    std::istringstream in(text);
+    std::vector<Point> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    CHECK(obj ? CGAL::IO::read_OBJ(in, points, polygons) : CGAL::IO::read_OFF(in, points, polygons));
+    bool same = points.size() == expected.points.size();
+    for(std::size_t i = 0; same && i < points.size(); ++i)
+      same = points[i] == expected.points[i] &&
+             std::signbit(points[i].x()) == std::signbit(expected.points[i].x());
+    CHECK(same);
+    CHECK(polygons == expected.faces);
+    Mesh back;
+    read(text, obj ? cli::Format::obj : cli::Format::off, back);
+    CHECK(num_faces(back) == num_faces(m) && num_vertices(back) == 12);
+    if(!obj) // the first face: its indices, then its colour
+    {
+      std::istringstream lines(text);
+      std::string line;
+      for(int skip = 0; skip < 2 + 12; ++skip)
+        std::getline(lines, line);
+      std::getline(lines, line);
+      const auto& f = expected.faces[0];
+      CHECK(line == "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " +
+                      std::to_string(f[2]) + " 0 200 255");
+    }
   }
   return 0;
 }

@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_denoising/folded_faces.h>
 
 #include "read_input.h"
+#include "write_output.h"
 
 #if defined(CGAL_LINKED_WITH_TBB)
 #include <tbb/global_control.h>
@@ -499,16 +500,16 @@ private:
   bool m_committed = false;
 };
 
-// Writes `mesh` in `format` to `os`, as CGAL::IO::write_polygon_mesh does to a file: PLY and STL
-// binary, 17 digits in the text formats.
+// Writes `mesh` in `format` to `os`: PLY and STL binary through CGAL's writers, OFF and OBJ with
+// the shortest decimal of each coordinate that reads back as the same double (write_output.h).
 bool write_mesh(std::ostream& os, mesh_denoising_cli::Format format, const Mesh& mesh)
 {
   using F = mesh_denoising_cli::Format;
   const auto np = CGAL::parameters::stream_precision(17);
   switch(format)
   {
-  case F::off: CGAL::IO::set_mode(os, CGAL::IO::ASCII); return CGAL::IO::write_OFF(os, mesh, np);
-  case F::obj: CGAL::IO::set_mode(os, CGAL::IO::ASCII); return CGAL::IO::write_OBJ(os, mesh, np);
+  case F::off: return mesh_denoising_cli::write_ascii(os, mesh, false);
+  case F::obj: return mesh_denoising_cli::write_ascii(os, mesh, true);
   case F::ply: CGAL::IO::set_mode(os, CGAL::IO::BINARY); return CGAL::IO::write_PLY(os, mesh, np);
   case F::stl: CGAL::IO::set_mode(os, CGAL::IO::BINARY); return CGAL::IO::write_STL(os, mesh, np);
   }
