@@ -99,8 +99,9 @@ bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execut
   \cgalNamedParamsEnd
 
   The parameters whose defaults depend on the method or on the mesh (`sigma_s`, `sigma_c`,
-  `lambda`, `number_of_iterations`, `number_of_vertex_iterations`, `face_neighborhood`,
-  `neighborhood_radius`, `interleave_vertex_updates`, `maximum_displacement`) also take a
+  `adaptive_sigma_c`, `lambda`, `number_of_iterations`, `number_of_vertex_iterations`,
+  `face_neighborhood`, `neighborhood_radius`, `interleave_vertex_updates`,
+  `maximum_displacement`) also take a
   `std::optional` of their type; an empty one counts as not given. A tool that forwards settings
   its user may or may not have given then needs a single call (the command-line tool does this).
 
