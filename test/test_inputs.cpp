@@ -619,4 +619,33 @@ TEST_CASE(writer_keeps_every_bit)
   return 0;
 }
 
+// The tool's OBJ parser reads what CGAL's read_OBJ reads, the same way: signs, exponents, extra
+// values after a vertex's three, "i/t/n" items, negative (relative) indices, comments, ignored
+// statements, CRLF line ends; and rejects what it rejects.
+TEST_CASE(obj_parser_reads_as_cgal_does)
+{
+  const std::string valid[] = {
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+    "# a comment\nv +1 -2 .5\nv 1e3 2 3 0.5 extra\nv 0 0 0\r\nvt 0 0\nvn 0 0 1\ng part\n"
+    "usemtl x\nf 1/1/1 2//1 -1\r\n  \n\nf -3 -2 -1 1\n",
+    "v 1 2 3\nv 4 5 6\nv 7 8 9\nf 1 2 3 a 4\nf\nf 3 2 1 # behind\n",
+    "v 1 2 3\nv 4 5 6\nv 7 8 9\nf 1 2 4\n"}; // index 4 of 3 vertices: let through, as CGAL does
+  const std::string invalid[] = {
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "v 0 0\nf 1 1 1\n", "v 0 0 0\nbogus 1\nf 1 1 1\n",
+    "v 0 0 0\n", "f 1 2 3\n", "v 1e999 0 0\nf 1 1 1\n", "v 0 0 0\nf -5 1 1\n", "v1 0 0 0\nf 1 1 1\n"};
+  for(const std::string* texts : {valid, invalid})
+    for(std::size_t k = 0; k < (texts == valid ? std::size(valid) : std::size(invalid)); ++k)
+    {
+      std::vector<Point> p1, p2;
+      std::vector<std::vector<std::size_t>> f1, f2;
+      std::istringstream a(texts[k]), b(texts[k]);
+      const bool ours = cli::internal::read_obj(a, std::streamoff(texts[k].size()), p1, f1);
+      const bool theirs = CGAL::IO::read_OBJ(b, p2, f2, CGAL::parameters::verbose(false));
+      CHECK(ours == (texts == valid) && theirs == ours);
+      if(ours)
+        CHECK(p1 == p2 && f1 == f2);
+    }
+  return 0;
+}
+
 int main(int argc, char** argv) { return test::main(argc, argv); }

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <cstddef>
@@ -282,6 +283,104 @@ bool read_off(std::istream& is, std::streamoff size, const std::string& name,
     polygons.push_back(std::move(p));
   }
   return true;
+}
+
+// An OBJ file, as CGAL::IO::read_OBJ reads it: "v x y z" lines (what follows the third number
+// is ignored), "f" lines of 1-based vertex indices (negative ones count back from the last vertex
+// read; "i/t/n" keeps i), comments and the statements CGAL accepts without reading them; any
+// other statement, a vertex line without three numbers, or a face index outside the vertices
+// makes the file invalid (false). CGAL's reader parses through iostreams: 0.22 s of the 0.33 s
+// the whole checked read took on nefertiti-100k. This one reads the file at once and parses with
+// std::from_chars; it also accepts tabs between a face's indices, and coordinates such as "inf"
+// that the checks after it reject by name.
+template <typename Point, typename Polygon>
+bool read_obj(std::istream& is, std::streamoff size, std::vector<Point>& points,
+              std::vector<Polygon>& polygons)
+{
+  const std::string text = rest_of_stream(is, size);
+  const char* at = text.data();
+  const char* const end = text.data() + text.size();
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+  static const char* const ignored[] = {
+    "vt", "vn", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech", "d_interp",
+    "mtllib", "shadow_obj", "trace_obj", "o", "g", "s", "p", "cstype", "deg", "step", "bmat", "con",
+    "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "surf_1", "q0_1", "q1_1",
+    "curv2d_1", "surf_2", "q0_2", "q1_2", "curv2d_2", "bsp", "bzp", "cdc", "cdp", "res"};
+  long long lowest = 1, highest = -1; // the face indices met, as CGAL checks them
+  while(at < end)
+  {
+    const char* line_end = static_cast<const char*>(std::memchr(at, '\n', std::size_t(end - at)));
+    if(!line_end)
+      line_end = end;
+    const char* c = at;
+    at = line_end + (line_end < end ? 1 : 0);
+    while(c < line_end && blank(*c))
+      ++c;
+    if(c == line_end)
+      continue;
+    const char* word_end = c;
+    while(word_end < line_end && !blank(*word_end))
+      ++word_end;
+    const std::string word(c, word_end);
+    c = word_end;
+    auto skip_blanks = [&]() {
+      while(c < line_end && blank(*c))
+        ++c;
+    };
+    if(word == "v")
+    {
+      double v[3];
+      for(double& x : v)
+      {
+        skip_blanks();
+        if(c < line_end && *c == '+' && c + 1 < line_end && *(c + 1) != '-' && *(c + 1) != '+')
+          ++c; // from_chars takes no plus sign
+        const std::from_chars_result r = std::from_chars(c, line_end, x);
+        if(r.ec != std::errc())
+          return false;
+        c = r.ptr;
+      }
+      points.emplace_back(v[0], v[1], v[2]);
+    }
+    else if(word == "f")
+    {
+      polygons.emplace_back();
+      for(;;)
+      {
+        skip_blanks();
+        if(c < line_end && *c == '+' && c + 1 < line_end && *(c + 1) >= '0' && *(c + 1) <= '9')
+          ++c;
+        int i = 0;
+        const std::from_chars_result r = std::from_chars(c, line_end, i);
+        if(r.ec != std::errc())
+          break;
+        c = r.ptr;
+        const long long n = static_cast<long long>(points.size());
+        if(i < 1)
+        {
+          // relative to the vertices read so far; 0 and what lies before the first vertex end
+          // up outside the vertices, which the checks after reading report
+          polygons.back().push_back(std::size_t(n + i));
+          lowest = std::min<long long>(lowest, i);
+        }
+        else
+        {
+          polygons.back().push_back(std::size_t(i - 1));
+          highest = std::max<long long>(highest, i - 1);
+        }
+        while(c < line_end && !blank(*c)) // "i/t/n": the rest of the item
+          ++c;
+      }
+    }
+    else if(word[0] == '#' ||
+            std::find_if(std::begin(ignored), std::end(ignored),
+                         [&](const char* w) { return word == w; }) != std::end(ignored))
+      continue;
+    else
+      return false;
+  }
+  const long long n = static_cast<long long>(points.size());
+  return !points.empty() && !polygons.empty() && highest <= n && lowest >= -n;
 }
 
 namespace ply {
@@ -777,7 +876,7 @@ Read_report read_triangle_mesh(std::istream& is, Format format, const std::strin
     ok = internal::read_off(is, size, name, points, polygons);
     break;
   case Format::obj:
-    ok = CGAL::IO::read_OBJ(is, points, polygons, quiet);
+    ok = internal::read_obj(is, size, points, polygons);
     break;
   case Format::ply:
     internal::check_ply(is, size, name);
