@@ -314,8 +314,11 @@ bool read_obj(std::istream& is, std::streamoff size, std::vector<Point>& points,
       line_end = end;
     const char* c = at;
     at = line_end + (line_end < end ? 1 : 0);
-    while(c < line_end && blank(*c))
-      ++c;
+    auto skip_blanks = [&]() {
+      while(c < line_end && blank(*c))
+        ++c;
+    };
+    skip_blanks();
     if(c == line_end)
       continue;
     const char* word_end = c;
@@ -323,10 +326,6 @@ bool read_obj(std::istream& is, std::streamoff size, std::vector<Point>& points,
       ++word_end;
     const std::string word(c, word_end);
     c = word_end;
-    auto skip_blanks = [&]() {
-      while(c < line_end && blank(*c))
-        ++c;
-    };
     if(word == "v")
     {
       double v[3];
