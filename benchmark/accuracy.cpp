@@ -151,11 +151,14 @@ const char* name(MD::Face_neighborhood n) { return n == MD::Face_neighborhood::v
 Method scheme_one(bool quick, const Mesh& noisy)
 {
   Method m;
-  const bool guided = MD::automatic_parameters(noisy).guidance == MD::Guidance::patch;
+  const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+  const bool guided = a.guidance == MD::Guidance::patch;
   m.defaults = {"Scheme I", "defaults: sigma_s=automatic K=automatic T=" +
                               fmt(MDI::default_vertex_iterations) + " nb=" + name(MDI::default_neighborhood) +
                               " recompute=" + (MDI::default_recompute_weights ? "yes" : "no") +
-                              (guided ? " -> guided (noise level >= 0.28)" : ""),
+                              (guided ? (a.piecewise_planar ? " -> guided (piecewise planar)"
+                                                            : " -> guided (noise level >= 0.28)")
+                                      : ""),
                 [](Mesh& x) { MD::denoise_mesh(x); }};
   m.defaults_compete = !guided;
   for(auto nb : quick ? std::vector<MD::Face_neighborhood>{MD::Face_neighborhood::vertex}

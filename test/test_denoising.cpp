@@ -563,6 +563,14 @@ TEST_CASE(noise_is_seeded)
   for(auto v : vertices(a))
     same = same && CGAL::squared_distance(a.point(v), shipped_noisy.point(v)) < 1e-24;
   CHECK(same);
+  // and so is the noisy L-block
+  Mesh block = load(shipped + "/lblock.off");
+  MD::add_gaussian_noise(block, 0.2, 2026);
+  const Mesh block_noisy = load(shipped + "/lblock_noisy.off");
+  same = num_vertices(block_noisy) == num_vertices(block);
+  for(auto v : vertices(block))
+    same = same && CGAL::squared_distance(block.point(v), block_noisy.point(v)) < 1e-24;
+  CHECK(same);
   return 0;
 }
 
@@ -1625,8 +1633,9 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
   }
 
   for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
-    for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
+    for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch, MD::Guidance::automatic})
     {
+      // automatic: below 0.28 the plain filter, its K (7 here) going on from the guidance's trial
       const auto np = params::scheme(scheme).guidance(guidance);
       const MD::Automatic_parameters a = MD::automatic_parameters(noisy, np);
       CHECK(a.noise_level == level);
@@ -1669,7 +1678,9 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
               chosen.number_of_vertex_iterations == a.number_of_vertex_iterations &&
               chosen.interleave_vertex_updates == a.interleave_vertex_updates &&
               chosen.recompute_weights == a.recompute_weights &&
-              chosen.repair_fold_overs == a.repair_fold_overs);
+              chosen.repair_fold_overs == a.repair_fold_overs &&
+              chosen.planar_share == a.planar_share &&
+              chosen.piecewise_planar == a.piecewise_planar);
         // a std::optional that holds a value is that value, checked as such
         Mesh held = noisy, plain_value = noisy;
         CHECK(MD::denoise_mesh(held, np.number_of_iterations(std::optional<long>(2))
@@ -1917,5 +1928,63 @@ TEST_CASE(adaptive_sigma_c_on_a_refined_cylinder)
               << " adaptive" << std::endl;
     CHECK(ea < 0.8 * eu);
   }
+  return 0;
+}
+
+// A piecewise planar input: the automatic guidance's trial (the plain filter's first five
+// iterations) finds most of the area on a few planes, and the defaults run the guided method
+// with the planar settings (60 rounds of 20 vertex iterations, sigma_s 0.12). On the shipped
+// noisy L-block that beats the plain filter's defaults by far (0.61 times their E_v); the test
+// is the same at any scale and thread
+// count, is not made where K is given, and does not fire on the shipped fandisk, whose curved
+// faces hold a third of its area. Where the automatic K of the plain filter is longer than the
+// trial, its run goes on from the trial: automatic_parameters_are_what_denoise_mesh_uses checks
+// that against a run by hand, bit for bit.
+TEST_CASE(piecewise_planar_inputs_get_the_planar_defaults)
+{
+  const Mesh block = load(shipped + "/lblock.off");
+  const Mesh noisy = load(shipped + "/lblock_noisy.off");
+  const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+  std::cout << "  L-block at 0.2 mel: planar share " << a.planar_share << ", noise level "
+            << a.noise_level << std::endl;
+  CHECK(a.piecewise_planar && a.planar_share >= MD::internal::planar_share_threshold);
+  CHECK(a.guidance == MD::Guidance::patch && a.number_of_iterations == 60 &&
+        a.number_of_vertex_iterations == 20 && a.sigma_s == 0.12 && a.interleave_vertex_updates);
+  CHECK(a.filter_decay > 0);
+  CHECK(MD::automatic_parameters(noisy, params::strength(0.5)).number_of_iterations == 30);
+  // scale and threads
+  Mesh scaled = noisy;
+  for(auto v : vertices(scaled))
+    scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+  const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
+  const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(noisy);
+  CHECK(b.piecewise_planar && std::abs(b.planar_share - a.planar_share) < 1e-9);
+  CHECK(c.piecewise_planar && c.planar_share == a.planar_share);
+  // the defaults against the plain filter's and against the same values given by hand
+  Mesh automatic = noisy, plain = noisy, by_hand = noisy;
+  MD::Automatic_parameters chosen;
+  CHECK(MD::denoise_mesh(automatic, params::chosen_parameters(&chosen)));
+  CHECK(chosen.piecewise_planar && chosen.planar_share == a.planar_share &&
+        chosen.number_of_iterations == 60);
+  CHECK(MD::denoise_mesh(plain, params::guidance(MD::Guidance::none)));
+  CHECK(MD::denoise_mesh(by_hand, params::guidance(MD::Guidance::patch).sigma_s(0.12)
+                                    .number_of_iterations(60).number_of_vertex_iterations(20)));
+  CHECK(same_points(automatic, by_hand));
+  CHECK(all_finite(automatic));
+  const double e_auto = errors(automatic, block).ev, e_plain = errors(plain, block).ev;
+  std::cout << std::setprecision(4) << "  E_v/mel: input " << errors(noisy, block).ev
+            << ", plain defaults " << e_plain << ", planar defaults " << e_auto << "; folded "
+            << MD::count_folded_faces(noisy) << " -> " << MD::count_folded_faces(automatic)
+            << std::endl;
+  CHECK(e_auto < 0.7 * e_plain);
+  CHECK(MD::count_folded_faces(automatic) <= MD::count_folded_faces(plain));
+  // K given: no trial, the plain filter below 0.28
+  const MD::Automatic_parameters given = MD::automatic_parameters(noisy, params::number_of_iterations(5));
+  CHECK(given.planar_share == -1 && !given.piecewise_planar && given.guidance == MD::Guidance::none);
+  // curved faces: not planar
+  const MD::Automatic_parameters fandisk = MD::automatic_parameters(load(shipped + "/fandisk_noisy.off"));
+  std::cout << "  shipped fandisk_noisy: planar share " << fandisk.planar_share << std::endl;
+  CHECK(fandisk.planar_share >= 0 && fandisk.planar_share < 0.75 && !fandisk.piecewise_planar &&
+        fandisk.guidance == MD::Guidance::none);
   return 0;
 }

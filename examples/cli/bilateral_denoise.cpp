@@ -92,7 +92,7 @@ void print_help(std::ostream& os)
         "  --sigma-s S               range width on normal (or guidance) differences, > 0\n"
         "                            [automatic: 0.4, or 0.6 from a noise level of 0.5 on;\n"
         "                            guided "
-     << MD::internal::guided_sigma_s << "]\n"
+     << MD::internal::guided_sigma_s << ", piecewise planar " << MD::internal::planar_sigma_s << "]\n"
         "  --sigma-c C               spatial width, in mesh units, > 0\n"
         "                            [automatic: mean centroid distance of edge-adjacent faces]\n"
         "  --adaptive-sigma-c, --no-adaptive-sigma-c\n"
@@ -109,7 +109,11 @@ void print_help(std::ostream& os)
         "                            Zhang et al. 2015; best on CAD models with strong noise).\n"
         "                            'patch' alone runs the guided method with its defaults,\n"
         "                            given as 'guided' below; 'automatic': patch in the local\n"
-        "                            scheme from a noise level v of " << MD::internal::guided_from_noise_level << " on [automatic]\n"
+        "                            scheme from a noise level v of " << MD::internal::guided_from_noise_level << " on, and below it\n"
+        "                            where K is automatic and the input is piecewise planar: at\n"
+        "                            least " << MD::internal::planar_share_threshold << " of its area has its normals, after five\n"
+        "                            iterations of the plain filter, within 4 + 10 v degrees of\n"
+        "                            one of " << MD::internal::planar_planes << " directions (the planar share, printed) [automatic]\n"
         "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
         "                            [automatic: from the noise level v, tail t and isolated\n"
         "                            outliers i (printed), the value of 1 2 3 5 7 10 14 20 30\n"
@@ -117,10 +121,11 @@ void print_help(std::ostream& os)
         "                            times (d/0.055)^(-0.375 w) below v = 0.11, with d how\n"
         "                            quickly the filter settles (printed) and w from 1 at\n"
         "                            v = 0.07 to 0 at v = 0.11;\n"
-        "                            guided: nearest to S x max(3, 30 (v/0.28)^2)]\n"
+        "                            guided: nearest to S x max(3, 30 (v/0.28)^2);\n"
+        "                            piecewise planar: " << MD::internal::planar_rounds << " x S]\n"
         "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
         "                            [" << MD::internal::default_vertex_iterations << "; guided, local scheme "
-     << MD::internal::guided_vertex_iterations << "]\n"
+     << MD::internal::guided_vertex_iterations << "; piecewise planar " << MD::internal::planar_vertex_iterations << "]\n"
         "  --lambda L                data weight of the global scheme, in (0, 1]\n"
         "                            [automatic: 0.0003 / (S x v^2) within [0.0003, 0.1];\n"
         "                            guided " << MD::internal::default_lambda << " / S]\n"
@@ -624,10 +629,15 @@ int run(Options o)
             << a.noise_tail << ", isolated outliers " << a.isolated_outliers << " (estimated)";
   if(a.filter_decay >= 0)
     report_out << "; filter decay " << a.filter_decay << " (measured)";
+  if(a.planar_share >= 0)
+    report_out << "; planar share " << a.planar_share << " (measured)";
   report_out << "\n"
             << "parameters guidance=" << (guided ? "patch" : "none")
-            << (o.guidance == MD::Guidance::automatic ? " (automatic)" : "")
-            << " sigma_s=" << a.sigma_s << (o.sigma_s ? "" : (guided ? " (guided default)" : " (automatic)"))
+            << (o.guidance != MD::Guidance::automatic ? ""
+                : (a.piecewise_planar ? " (automatic: piecewise planar)" : " (automatic)"))
+            << " sigma_s=" << a.sigma_s
+            << (o.sigma_s ? "" : (guided ? (a.piecewise_planar ? " (planar default)" : " (guided default)")
+                                         : " (automatic)"))
             << " sigma_c=" << a.sigma_c << (o.sigma_c ? "" : " (automatic)")
             << (a.adaptive_sigma_c ? " scaled by the local spacing" : "")
             << (a.adaptive_sigma_c && !o.adaptive_sigma_c ? " (automatic)" : "")
@@ -642,6 +652,7 @@ int run(Options o)
     report_out << " lambda=" << a.lambda << (o.lambda ? "" : " (automatic)");
   report_out << " interleave=" << (a.interleave_vertex_updates ? "yes" : "no")
             << " vertex_iterations=" << a.number_of_vertex_iterations
+            << (a.piecewise_planar && !o.vertex_iterations ? " (planar default)" : "")
             << " repair_fold_overs=" << (a.repair_fold_overs ? "yes" : "no");
   if(o.strength != 1)
     report_out << " strength=" << o.strength;

@@ -26,11 +26,19 @@ struct Automatic_parameters
   /// the share of the measured vertices that are isolated outliers: far off the surface their
   /// neighbours describe while those neighbours are not (impulses, not sharp features)
   double isolated_outliers = 0;
-  /// Scheme I, plain filter, at a noise level under 0.11: how quickly the filter settles, the
-  /// area-weighted mean angle the normals turn in its fifth iteration over that of its first
-  /// (recomputed weights), which scales the automatic number of iterations; -1 where it was not
-  /// measured (a higher noise level, another method, or `number_of_iterations` given)
+  /// Scheme I, plain filter: how quickly the filter settles, the area-weighted mean angle the
+  /// normals turn in its fifth iteration over that of its first (recomputed weights), which
+  /// scales the automatic number of iterations under a noise level of 0.11; measured where the
+  /// guidance is automatic and the noise level under 0.28, or the guidance none and the level
+  /// under 0.11, with `number_of_iterations` automatic in both; -1 where it was not measured
   double filter_decay = -1;
+  /// The share of the area whose normals, after the same five iterations, lie within
+  /// \f$ 4° + 10° \nu \f$ of one of 12 directions (`Guidance::automatic` where it measured
+  /// `filter_decay`); -1 where it was not measured
+  double planar_share = -1;
+  /// whether `planar_share` is at least 0.78: the input is taken as piecewise planar and
+  /// denoised with the guided method and the planar defaults (`automatic_parameters()`)
+  bool piecewise_planar = false;
   Scheme scheme = Scheme::local; ///< the normal filter: Scheme I or Scheme II
   Guidance guidance = Guidance::none; ///< `Guidance::none` also with a `guidance_normal_map`
   Face_neighborhood face_neighborhood = Face_neighborhood::vertex; ///< the faces a face is filtered with
@@ -61,6 +69,8 @@ inline Automatic_parameters parameters_used(const Settings& s, const Problem& p,
   a.noise_tail = n.tail;
   a.isolated_outliers = n.isolated;
   a.filter_decay = p.decay;
+  a.planar_share = p.planar_share;
+  a.piecewise_planar = p.piecewise_planar;
   a.scheme = s.scheme;
   a.guidance = s.guide == Guide_kind::patch ? Guidance::patch : Guidance::none;
   a.face_neighborhood = s.neighborhood;
@@ -131,14 +141,22 @@ double estimate_noise_level(const TriangleMesh& tm,
     same noise level, on which the filter soon settles;
   - plain filter, Scheme II: \f$ \lambda = 0.0003 / (s \nu^2) \f$, within [0.0003, 0.1];
   - guidance (`Guidance::automatic`, the default): `Guidance::patch` in the local scheme where
-    \f$ \nu \ge 0.28 \f$, `Guidance::none` otherwise;
+    \f$ \nu \ge 0.28 \f$; below, where `number_of_iterations` is automatic too, the plain
+    filter's first five iterations (those `filter_decay` measures, and its run goes on from) tell
+    whether the input is piecewise planar: `Guidance::patch` if at least 78% of the area has
+    its normal within \f$ 4° + 10° \nu \f$ of one of 12 directions (`planar_share`),
+    `Guidance::none` otherwise;
   - patch guidance, Scheme I: the value of the ladder nearest in ratio to
     \f$ s \max(3, 30 (\nu / 0.28)^2) \f$ rounds; a guidance field: \f$ 30 s \f$ rounds;
-    guided Scheme II: \f$ \lambda = 0.01 / s \f$.
+    guided Scheme II: \f$ \lambda = 0.01 / s \f$;
+  - a piecewise planar input: \f$ 60 s \f$ rounds of 20 vertex iterations each, `sigma_s`
+    0.12: on planes, more smoothing only flattens them further, and the narrow range keeps
+    concave edges next to convex ones.
 
   The rule was fitted with the benchmark suite on 9 of its 13 clean models; doc/results.md
   ("Automatic parameters") gives its results against the best-tuned ones, the 4 held-out models
-  apart. Any parameter given in `np` is returned as given.
+  apart, and ("Piecewise planar inputs") how the planar test and its settings were chosen. Any
+  parameter given in `np` is returned as given.
 
   \param tm the triangle mesh
   \param np as for `denoise_mesh()`

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <cmath>
 #include <vector>
@@ -220,19 +221,25 @@ inline void normalized_vec3s(const std::vector<Float4>& in, std::vector<Vec3>& o
 // the results are normalised again in double precision. A face whose weights sum to zero keeps
 // its normal. Returns false if cancelled.
 // `after`, if set, is called after each iteration with its number (from 1) and the normals
-// before and after it, in the precision the iterations run in.
+// before and after it, in the precision the iterations run in. `start`, if set, holds the
+// normals to start from in that precision, as `after` received them after some iteration of the
+// same filter: the iterations then go on from there, bit for bit as one run would.
 using Iteration_observer =
   std::function<void(unsigned, const std::vector<Float4>&, const std::vector<Float4>&)>;
 
 inline bool iterate_local(const Normal_field& field, const std::vector<Local_weight>& w,
                           double sigma_s, unsigned iterations, bool recompute_weights,
                           const Guide& guide, std::vector<Vec3>& out, const Progress& progress,
-                          const Execution& exec = {}, const Iteration_observer* after = nullptr)
+                          const Execution& exec = {}, const Iteration_observer* after = nullptr,
+                          const std::vector<Float4>* start = nullptr)
 {
   const Csr& nb = field.neighbors;
   const std::size_t n = nb.rows();
   std::vector<Float4> cur, next, g;
-  to_float4s(field.normals, cur, exec);
+  if(start)
+    cur = *start;
+  else
+    to_float4s(field.normals, cur, exec);
   resize_large(next, n);
   // the guidance, where it is not the current normals and the range term is measured here
   const bool guided = recompute_weights && guide.kind != Guide_kind::normals;
@@ -421,8 +428,9 @@ inline bool filter_normals_local(const Normal_field& field, double sigma_s, doub
 // and the sums run in face order.
 // These iterations are the first ones of a run of the same filter, bit for bit: the result keeps
 // the normals after each iteration of the ladder up to filter_decay_iteration (1, 2, 3 and 5),
-// from which normals_after gives them as iterate_local would return them, so that such a run
-// need not filter again.
+// from which normals_after gives them as iterate_local would return them, and the state after
+// the last, from which a longer run goes on (iterate_local's `start`), so that such a run need
+// not filter again.
 constexpr unsigned filter_decay_iteration = 5;
 
 struct Filter_decay
@@ -430,6 +438,7 @@ struct Filter_decay
   double decay = -1;
   std::array<std::vector<Float4>, 3> early; // after iterations 1, 2 and 3
   std::vector<Vec3> last;                   // after filter_decay_iteration, as iterate_local returns them
+  std::vector<Float4> state;                // the same, in the precision the iterations run in
   // iterate_local's result after `k` iterations, if kept (k in 1, 2, 3, 5); else empty
   std::vector<Vec3> normals_after(unsigned k, const Execution& exec = {}) const
   {
@@ -452,6 +461,8 @@ inline Filter_decay filter_decay(const Normal_field& field, const std::vector<ch
                                        const std::vector<Float4>& now) {
     if(k <= d.early.size())
       d.early[k - 1] = now;
+    if(k == filter_decay_iteration)
+      d.state = now;
     if(k != 1 && k != filter_decay_iteration)
       return;
     double sum = 0, area = 0;
@@ -469,6 +480,98 @@ inline Filter_decay filter_decay(const Normal_field& field, const std::vector<ch
                 &after);
   d.decay = first > 0 ? fifth / first : -1.0;
   return d;
+}
+
+// The share of the area of a piecewise planar surface: how much of the area of the faces of
+// `in_region` (all if empty) has its normal within `tolerance` (radians) of one of `planes`
+// directions, found one after the other: each is the densest cell of a grid on the faces of the
+// cube around the unit sphere (cells `tolerance` wide at the cube's face centres), among the
+// normals no direction has taken yet, moved twice to the area-weighted mean of those within
+// `tolerance` of it; it then takes them. On a surface made of a few planes, the filtered normals
+// gather at the planes' normals and the share nears 1; a curved surface spreads them over
+// directions no handful of cells can cover. The defaults measure it on the normals of the trial
+// iterations of filter_decay (piecewise_planar in setup.h). Deterministic (one thread, sums in
+// face order, ties to the first cell in the grid's order) and invariant to scale.
+inline double planar_share(const std::vector<Vec3>& normals, const std::vector<double>& areas,
+                           const std::vector<char>& in_region, unsigned planes, double tolerance)
+{
+  const std::size_t n = normals.size();
+  const double cos_tolerance = std::cos(tolerance), cell = std::tan(tolerance);
+  // each face's cell: the cube face its normal points through (the axis of its largest
+  // component and that component's sign), then the two other components over it, in cells
+  std::vector<std::pair<std::uint64_t, Index>> cells;
+  cells.reserve(n);
+  double total = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(!in_region.empty() && !in_region[i])
+      continue;
+    const Vec3& v = normals[i];
+    const double c[3] = {v.x, v.y, v.z};
+    int axis = 0;
+    for(int k = 1; k < 3; ++k)
+      if(std::abs(c[k]) > std::abs(c[axis]))
+        axis = k;
+    if(!(std::abs(c[axis]) > 0) || !(areas[i] > 0))
+      continue;
+    auto at = [&](int k) { // 1 / cell < 2^20: the index fits in 21 bits
+      return std::uint64_t(std::int64_t(std::floor(c[k] / std::abs(c[axis]) / cell)) + (1 << 20));
+    };
+    const std::uint64_t side = std::uint64_t(2 * axis + (c[axis] > 0 ? 1 : 0));
+    cells.emplace_back((side << 42) | (at((axis + 1) % 3) << 21) | at((axis + 2) % 3), Index(i));
+    total += areas[i];
+  }
+  if(!(total > 0))
+    return 0;
+  std::sort(cells.begin(), cells.end());
+  std::vector<char> taken(n, 0);
+  double share = 0;
+  for(unsigned plane = 0; plane < planes; ++plane)
+  {
+    // the densest cell among the normals not taken yet
+    double densest = 0;
+    std::size_t from = 0, to = 0;
+    for(std::size_t b = 0; b < cells.size();)
+    {
+      std::size_t e = b;
+      double a = 0;
+      for(; e < cells.size() && cells[e].first == cells[b].first; ++e)
+        if(!taken[cells[e].second])
+          a += areas[cells[e].second];
+      if(a > densest)
+      {
+        densest = a;
+        from = b;
+        to = e;
+      }
+      b = e;
+    }
+    if(!(densest > 0))
+      break;
+    Vec3 d;
+    for(std::size_t k = from; k < to; ++k)
+      if(!taken[cells[k].second])
+        d += areas[cells[k].second] * normals[cells[k].second];
+    if(!normalize(d))
+      break;
+    for(int move = 0; move < 2; ++move)
+    {
+      Vec3 mean;
+      for(const auto& c : cells)
+        if(!taken[c.second] && dot(normals[c.second], d) >= cos_tolerance)
+          mean += areas[c.second] * normals[c.second];
+      if(!normalize(mean))
+        break;
+      d = mean;
+    }
+    for(const auto& c : cells)
+      if(!taken[c.second] && dot(normals[c.second], d) >= cos_tolerance)
+      {
+        taken[c.second] = 1;
+        share += areas[c.second];
+      }
+  }
+  return share / total;
 }
 
 } // namespace internal

@@ -92,6 +92,27 @@ constexpr double guided_radius_factor = 2.0; // the radius, in mean centroid dis
 // Guidance::automatic: the patch guidance from this noise level on (local scheme), fitted with
 // the benchmark suite (doc/results.md, "Plain or guided").
 constexpr double guided_from_noise_level = 0.28;
+// Guidance::automatic below that level, where the number of iterations is automatic too: the
+// plain filter's trial iterations (filter_decay) tell whether the input is piecewise planar
+// (planar_share over planar_planes directions within planar_tolerance of the noise level, at
+// least planar_share_threshold). Such an input is denoised with the guided method and more
+// smoothing than any other wants: planar_rounds rounds (times the strength) of one normal
+// iteration and planar_vertex_iterations vertex iterations, sigma_s planar_sigma_s. On planes,
+// more smoothing only flattens them further, and the guided method keeps their edges (with the
+// guided default sigma_s, 0.28, it rounds the concave edges of a staircase). The test was fitted
+// on the benchmark's one planar model (twelve) against its 67 cases of the other models; the
+// settings on twelve and on planar shapes made for the purpose, and checked on two more
+// (doc/results.md, "Piecewise planar inputs").
+constexpr unsigned planar_planes = 12;
+constexpr double planar_share_threshold = 0.78;
+constexpr double planar_sigma_s = 0.12;
+constexpr unsigned planar_rounds = 60;
+constexpr unsigned planar_vertex_iterations = 20;
+// the tolerance, in radians: 4 degrees and 10 more per mean edge length of noise level
+inline double planar_tolerance(double nu)
+{
+  return (4.0 + 10.0 * std::max(0.0, nu)) * 3.14159265358979323846 / 180.0;
+}
 
 struct Settings
 {
@@ -112,6 +133,7 @@ struct Settings
   bool repair_fold_overs = default_repair_fold_overs;
   // what the caller left to the defaults that depend on the mesh (resolve_automatic)
   bool iterations_given = false, lambda_given = false;
+  bool planar = false; // the guided method with the defaults of a piecewise planar input
   double strength = 1; // scales the automatic amount of smoothing
   double maximum_displacement = HUGE_VAL; // from the input positions, in mesh units
   Crease_motion creases = Crease_motion::fit;
@@ -163,9 +185,11 @@ std::optional<T> given_value(const V& v)
     return static_cast<T>(CGAL::to_double(v));
 }
 
-// Reads and validates this package's parameters. The checks run in every build type.
+// Reads and validates this package's parameters. The checks run in every build type. With
+// `planar` (the automatic guidance found the input piecewise planar), the guided method's
+// defaults are the planar ones.
 template <typename NamedParameters>
-Settings read_settings(const NamedParameters& np)
+Settings read_settings(const NamedParameters& np, bool planar = false)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -198,7 +222,8 @@ Settings read_settings(const NamedParameters& np)
     given_value<double>(get_parameter(np, internal_np::neighborhood_radius));
   const std::optional<double> bound =
     given_value<double>(get_parameter(np, internal_np::maximum_displacement));
-  s.sigma_s = sigma_s.value_or(guided ? guided_sigma_s : 0.0);
+  planar = planar && s.guide == Guide_kind::patch;
+  s.sigma_s = sigma_s.value_or(guided ? (planar ? planar_sigma_s : guided_sigma_s) : 0.0);
   s.sigma_c = sigma_c.value_or(0.0);
   const std::optional<bool> adaptive =
     given_value<bool>(get_parameter(np, internal_np::adaptive_sigma_c));
@@ -210,8 +235,9 @@ Settings read_settings(const NamedParameters& np)
     checked_count(iterations.value_or(guided ? guided_normal_iterations : default_normal_iterations),
                   "number_of_iterations");
   s.vertex_iterations = checked_count(
-    vertex_iterations.value_or(guided && s.scheme == Scheme::local ? guided_vertex_iterations
-                                                                   : default_vertex_iterations),
+    vertex_iterations.value_or(guided && s.scheme == Scheme::local
+                                 ? (planar ? planar_vertex_iterations : guided_vertex_iterations)
+                                 : default_vertex_iterations),
     "number_of_vertex_iterations");
   s.recompute_weights = choose_parameter(get_parameter(np, internal_np::recompute_weights),
                                          default_recompute_weights);
@@ -223,6 +249,7 @@ Settings read_settings(const NamedParameters& np)
   s.interleave = interleave.value_or(guided && s.scheme == Scheme::local);
 
   s.iterations_given = iterations.has_value();
+  s.planar = planar;
   s.lambda_given = lambda.has_value();
   s.strength = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::strength), 1.0));
   if(!(s.strength > 0) || !std::isfinite(s.strength) || s.strength > 100)
@@ -275,6 +302,15 @@ struct Problem
   // from filter_decay where that is the automatic K (0: none)
   std::vector<Vec3> filtered;
   unsigned filtered_iterations = 0;
+  // or, where the automatic K is longer, the state those iterations end in, to go on from
+  std::vector<Float4> resume;
+  unsigned resume_iterations = 0;
+  // what the automatic guidance measured, where it ran the trial (resolve_guidance): the plain
+  // field is read then (field_read) and the trial kept for resolve_automatic
+  bool field_read = false;
+  std::optional<Filter_decay> trial;
+  double planar_share = -1; // -1: not measured
+  bool piecewise_planar = false;
   bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
   Guide_kind guide_kind = Guide_kind::normals;
   std::vector<Vec3> guidance_field; // guidance_normal_map, unit vectors
@@ -435,7 +471,9 @@ with_guidance(const NamedParameters& np, Guidance g)
 }
 
 // Guidance::automatic (the default) resolved for `tm`: in the local scheme, Guidance::patch if
-// the noise level of the input is at least guided_from_noise_level, else Guidance::none; the
+// the noise level of the input is at least guided_from_noise_level or, where the number of
+// iterations is automatic, if the plain filter's trial finds the input piecewise planar
+// (planar_share_threshold), else Guidance::none; the
 // global scheme, or a guidance_normal_map, gives Guidance::none (the field, if any, is read by
 // read_settings). Another value is returned as given. Where the choice measured the noise
 // level, `read` receives the mesh it read, with the level, for read_field.
@@ -454,7 +492,27 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
     return Guidance::none;
   read = read_mesh(tm, np, exec);
   read->noise = estimate_noise(read->mesh, exec);
-  return read->noise.level >= guided_from_noise_level ? Guidance::patch : Guidance::none;
+  if(read->noise.level >= guided_from_noise_level)
+    return Guidance::patch;
+  if(given_value<double>(get_parameter(np, CGAL::internal_np::number_of_iterations)))
+    return Guidance::none;
+  // the trial: the plain filter's first iterations (filter_decay), which its run goes on from
+  const auto plain = with_guidance(np, Guidance::none);
+  Problem& p = *read;
+  read_field(tm, read_settings(plain), plain, p, exec);
+  p.field_read = true;
+  p.trial = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
+  p.planar_share = planar_share(p.trial->last, p.field.areas, p.mesh.in_region, planar_planes,
+                                planar_tolerance(p.noise.level));
+  if(!(p.planar_share >= planar_share_threshold))
+    return Guidance::none;
+  // the guided method's field is read afresh; the mesh and the noise estimate stay
+  p.piecewise_planar = true;
+  p.decay = p.trial->decay;
+  p.field = Normal_field{};
+  p.field_read = false;
+  p.trial.reset();
+  return Guidance::patch;
 }
 
 // The amount of smoothing, where the caller did not give it, from the noise level nu of the
@@ -463,7 +521,8 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
 // - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(1.5 min(1, i / 0.04)),
 //   times the filter's decay's factor at nu < 0.11 (automatic_normal_iterations);
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
-// - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2);
+// - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2); on
+//   a piecewise planar input (resolve_guidance), planar_rounds * s;
 // - a guidance field given by the caller: K = 30 s rounds (at least 1);
 // - guided, Scheme II: lambda = 0.01 / s.
 // Fitted with the benchmark suite (doc/results.md, "Automatic parameters").
@@ -480,15 +539,24 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
   {
     if(!s.iterations_given)
     {
+      // the trial of the automatic guidance, if it ran, else the decay's own where K needs it
       Filter_decay d;
-      if(decay_weight(p.noise.level) > 0)
+      if(p.trial)
+        d = std::move(*p.trial);
+      else if(decay_weight(p.noise.level) > 0)
         d = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
+      p.trial.reset();
       p.decay = d.decay;
       s.normal_iterations = automatic_normal_iterations(p.noise, s.strength, p.decay);
       if(s.recompute_weights && !s.interleave)
       {
         p.filtered = d.normals_after(s.normal_iterations, exec);
         p.filtered_iterations = p.filtered.empty() ? 0 : s.normal_iterations;
+        if(p.filtered.empty() && s.normal_iterations > filter_decay_iteration && !d.state.empty())
+        {
+          p.resume = std::move(d.state);
+          p.resume_iterations = filter_decay_iteration;
+        }
       }
     }
   }
@@ -501,7 +569,8 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
   {
     if(!s.iterations_given)
       s.normal_iterations =
-        patch ? automatic_guided_rounds(p.noise.level, s.strength)
+        patch ? (s.planar ? std::max(1u, unsigned(std::lround(planar_rounds * s.strength)))
+                          : automatic_guided_rounds(p.noise.level, s.strength))
               : std::max(1u, unsigned(std::lround(guided_normal_iterations * s.strength)));
   }
   else if(!s.lambda_given)
@@ -516,9 +585,10 @@ template <typename TriangleMesh, typename NamedParameters>
 std::pair<Settings, Problem> read_resolved(const TriangleMesh& tm, const NamedParameters& np,
                                            const Execution& exec, std::optional<Problem> read)
 {
-  Settings s = read_settings(np);
+  Settings s = read_settings(np, read && read->piecewise_planar);
   Problem p = read ? std::move(*read) : read_mesh(tm, np, exec);
-  read_field(tm, s, np, p, exec);
+  if(!p.field_read) // resolve_guidance's trial read the plain filter's, with these settings
+    read_field(tm, s, np, p, exec);
   resolve_automatic(p, s, exec);
   return {std::move(s), std::move(p)};
 }
