@@ -129,5 +129,7 @@ for variant in "kept --keep-fold-overs" "repaired "; do
     --bg-color=1,1,1 $side --camera-view-angle=18 --scalars=RGBA --cells --comp=-2 > /dev/null 2>&1
 done
 figure shipped "$root/examples/data/fandisk_noisy.off" "$side" defaults ""
+figure lblock "$root/examples/data/lblock_noisy.off" "--camera-azimuth-angle=40 --camera-elevation-angle=30" \
+  plain "--guidance none" defaults ""
 
 ls -l "$out"/*.png | awk '{ s += $5; n++; if($5 > m) m = $5 } END { printf "%d figures, %.0f kB in all, the largest %.0f kB\n", n, s / 1024, m / 1024 }'

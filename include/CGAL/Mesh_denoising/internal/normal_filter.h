@@ -490,19 +490,24 @@ inline Filter_decay filter_decay(const Normal_field& field, const std::vector<ch
 // `tolerance` of it; it then takes them. On a surface made of a few planes, the filtered normals
 // gather at the planes' normals and the share nears 1; a curved surface spreads them over
 // directions no handful of cells can cover. The defaults measure it on the normals of the trial
-// iterations of filter_decay (piecewise_planar in setup.h). Deterministic (one thread, sums in
-// face order, ties to the first cell in the grid's order) and invariant to scale.
+// iterations of filter_decay (planar_share_threshold in setup.h). At most `samples` faces are
+// measured, evenly spaced in the order of the faces (spatial: Flat_mesh), which keeps it at a
+// few milliseconds on large meshes (measured on nefertiti-100k: 19 ms for all 100k faces).
+// Deterministic (one thread, sums in face order, ties to the first cell in the grid's order)
+// and invariant to scale.
 inline double planar_share(const std::vector<Vec3>& normals, const std::vector<double>& areas,
-                           const std::vector<char>& in_region, unsigned planes, double tolerance)
+                           const std::vector<char>& in_region, unsigned planes, double tolerance,
+                           std::size_t samples = 20000)
 {
   const std::size_t n = normals.size();
+  const std::size_t stride = std::max<std::size_t>(1, (n + samples - 1) / std::max<std::size_t>(1, samples));
   const double cos_tolerance = std::cos(tolerance), cell = std::tan(tolerance);
   // each face's cell: the cube face its normal points through (the axis of its largest
   // component and that component's sign), then the two other components over it, in cells
   std::vector<std::pair<std::uint64_t, Index>> cells;
-  cells.reserve(n);
+  cells.reserve(n / stride + 1);
   double total = 0;
-  for(std::size_t i = 0; i < n; ++i)
+  for(std::size_t i = 0; i < n; i += stride)
   {
     if(!in_region.empty() && !in_region[i])
       continue;
@@ -524,20 +529,29 @@ inline double planar_share(const std::vector<Vec3>& normals, const std::vector<d
   if(!(total > 0))
     return 0;
   std::sort(cells.begin(), cells.end());
-  std::vector<char> taken(n, 0);
+  // the normals and areas in the cells' order, so that every pass below reads them in a row
+  const std::size_t m = cells.size();
+  std::vector<Vec3> un(m);
+  std::vector<double> ua(m);
+  for(std::size_t k = 0; k < m; ++k)
+  {
+    un[k] = normals[cells[k].second];
+    ua[k] = areas[cells[k].second];
+  }
+  std::vector<char> taken(m, 0);
   double share = 0;
   for(unsigned plane = 0; plane < planes; ++plane)
   {
     // the densest cell among the normals not taken yet
     double densest = 0;
     std::size_t from = 0, to = 0;
-    for(std::size_t b = 0; b < cells.size();)
+    for(std::size_t b = 0; b < m;)
     {
       std::size_t e = b;
       double a = 0;
-      for(; e < cells.size() && cells[e].first == cells[b].first; ++e)
-        if(!taken[cells[e].second])
-          a += areas[cells[e].second];
+      for(; e < m && cells[e].first == cells[b].first; ++e)
+        if(!taken[e])
+          a += ua[e];
       if(a > densest)
       {
         densest = a;
@@ -550,25 +564,25 @@ inline double planar_share(const std::vector<Vec3>& normals, const std::vector<d
       break;
     Vec3 d;
     for(std::size_t k = from; k < to; ++k)
-      if(!taken[cells[k].second])
-        d += areas[cells[k].second] * normals[cells[k].second];
+      if(!taken[k])
+        d += ua[k] * un[k];
     if(!normalize(d))
       break;
     for(int move = 0; move < 2; ++move)
     {
       Vec3 mean;
-      for(const auto& c : cells)
-        if(!taken[c.second] && dot(normals[c.second], d) >= cos_tolerance)
-          mean += areas[c.second] * normals[c.second];
+      for(std::size_t k = 0; k < m; ++k)
+        if(!taken[k] && dot(un[k], d) >= cos_tolerance)
+          mean += ua[k] * un[k];
       if(!normalize(mean))
         break;
       d = mean;
     }
-    for(const auto& c : cells)
-      if(!taken[c.second] && dot(normals[c.second], d) >= cos_tolerance)
+    for(std::size_t k = 0; k < m; ++k)
+      if(!taken[k] && dot(un[k], d) >= cos_tolerance)
       {
-        taken[c.second] = 1;
-        share += areas[c.second];
+        taken[k] = 1;
+        share += ua[k];
       }
   }
   return share / total;
