@@ -53,8 +53,10 @@ bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execut
   asks (`automatic_parameters()`), `sigma_s` 0.28, a radius neighbourhood of twice the mean
   centroid distance. With `scheme(Scheme::global)` it is one guided solve (`lambda` 0.01), then
   10 vertex iterations. By default (`Guidance::automatic`), the local scheme runs the guided
-  method on inputs whose noise level is at least 0.28 mean edge lengths, and the plain filter
-  on the others; `guidance(Guidance::none)` always runs the plain filter.
+  method on inputs whose noise level is at least 0.28 mean edge lengths, and on piecewise
+  planar inputs with the planar defaults (60 rounds of 20 vertex iterations, `sigma_s` 0.12;
+  `automatic_parameters()`), and the plain filter on the others; `guidance(Guidance::none)`
+  always runs the plain filter.
 
   \tparam ConcurrencyTag as for `filter_face_normals_local()`
   \tparam TriangleMesh a model of `FaceListGraph` whose vertex point map is writable

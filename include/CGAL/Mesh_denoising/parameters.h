@@ -30,8 +30,9 @@ enum class Guidance {
          ///< takes the mean normal of the most consistent patch around it, measured again from
          ///< the current normals at every iteration.
   automatic ///< the default: `patch` in the local scheme where the noise level of the input
-            ///< (`estimate_noise_level()`) is at least 0.28 mean edge lengths, `none` otherwise
-            ///< (and in the global scheme). `denoise_mesh()` and `automatic_parameters()`
+            ///< (`estimate_noise_level()`) is at least 0.28 mean edge lengths or the input is
+            ///< piecewise planar (`automatic_parameters()`), `none` otherwise (and in the
+            ///< global scheme). `denoise_mesh()` and `automatic_parameters()`
             ///< choose; the functions that only filter normals take it as `none`.
 };
 
