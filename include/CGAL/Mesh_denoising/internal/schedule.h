@@ -87,10 +87,10 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
           spatial = spatial_weights(field, p.sigma_c, exec);
         const std::vector<Local_weight>& w = s.recompute_weights ? spatial : fixed;
         // the automatic choice's trial ran the first of these iterations (filter_decay; kept by
-        // resolve_automatic as above): the filter goes on from where it stopped
-        const bool resume = rounds == 1 && s.recompute_weights && !p.resume.empty() &&
-                            p.resume_iterations < iterations;
-        const unsigned done = resume ? p.resume_iterations : 0;
+        // resolve_automatic, as above, only for this filter and a longer K): the filter goes on
+        // from where it stopped
+        const bool resume = !p.resume.empty();
+        const unsigned done = resume ? filter_decay_iteration : 0;
         const bool finished =
           iterate_local(field, w, p.sigma_s, iterations - done, s.recompute_weights, guide,
                         normals, filter_progress, exec, nullptr, resume ? &p.resume : nullptr);

@@ -302,12 +302,11 @@ struct Problem
   // from filter_decay where that is the automatic K (0: none)
   std::vector<Vec3> filtered;
   unsigned filtered_iterations = 0;
-  // or, where the automatic K is longer, the state those iterations end in, to go on from
+  // or, where the automatic K is longer, the state after filter_decay_iteration iterations, to
+  // go on from
   std::vector<Float4> resume;
-  unsigned resume_iterations = 0;
-  // what the automatic guidance measured, where it ran the trial (resolve_guidance): the plain
-  // field is read then (field_read) and the trial kept for resolve_automatic
-  bool field_read = false;
+  // what the automatic guidance measured, where it ran the trial (resolve_guidance): the trial,
+  // kept for resolve_automatic, with the plain filter's field it was run on
   std::optional<Filter_decay> trial;
   double planar_share = -1; // -1: not measured
   bool piecewise_planar = false;
@@ -500,7 +499,6 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
   const auto plain = with_guidance(np, Guidance::none);
   Problem& p = *read;
   read_field(tm, read_settings(plain), plain, p, exec);
-  p.field_read = true;
   p.trial = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
   p.planar_share = planar_share(p.trial->last, p.field.areas, p.mesh.in_region, planar_planes,
                                 planar_tolerance(p.noise.level));
@@ -510,7 +508,6 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
   p.piecewise_planar = true;
   p.decay = p.trial->decay;
   p.field = Normal_field{};
-  p.field_read = false;
   p.trial.reset();
   return Guidance::patch;
 }
@@ -552,11 +549,8 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
       {
         p.filtered = d.normals_after(s.normal_iterations, exec);
         p.filtered_iterations = p.filtered.empty() ? 0 : s.normal_iterations;
-        if(p.filtered.empty() && s.normal_iterations > filter_decay_iteration && !d.state.empty())
-        {
+        if(p.filtered.empty() && s.normal_iterations > filter_decay_iteration)
           p.resume = std::move(d.state);
-          p.resume_iterations = filter_decay_iteration;
-        }
       }
     }
   }
@@ -587,7 +581,7 @@ std::pair<Settings, Problem> read_resolved(const TriangleMesh& tm, const NamedPa
 {
   Settings s = read_settings(np, read && read->piecewise_planar);
   Problem p = read ? std::move(*read) : read_mesh(tm, np, exec);
-  if(!p.field_read) // resolve_guidance's trial read the plain filter's, with these settings
+  if(!p.trial) // resolve_guidance's trial read the plain filter's, with these settings
     read_field(tm, s, np, p, exec);
   resolve_automatic(p, s, exec);
   return {std::move(s), std::move(p)};
