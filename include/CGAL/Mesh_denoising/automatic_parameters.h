@@ -132,10 +132,10 @@ double estimate_noise_level(const TriangleMesh& tm,
   - plain filter: `sigma_s` is 0.4, or 0.6 from \f$ \nu = 0.5 \f$ on;
   - plain filter, Scheme I: `number_of_iterations` is the value of the ladder 1, 2, 3, 5, 7,
     10, 14, 20, 30, 40 nearest in ratio to
-    \f$ 34\, s\, \nu^{1.2}\, \tau^{1.5 \min(1,\, i / 0.04)}\, f \f$ (\f$ \tau \f$ within
+    \f$ 34\, s\, \nu^{1.2}\, \tau^{2 \min(1,\, i / 0.06)}\, f \f$ (\f$ \tau \f$ within
     [0.5, 4]): more iterations where the noise has impulses, not where sharp features make the
-    tail. At low noise, \f$ f = (d / 0.055)^{-0.375 w} \f$ within [1/3, 3], with \f$ d \f$
-    the filter's decay (`filter_decay`) and \f$ w \f$ 1 up to \f$ \nu = 0.07 \f$, falling
+    tail. At low noise, \f$ f = (d / 0.055)^{-0.5 w} \f$ within [1/3, 3], with \f$ d \f$
+    the filter's decay (`filter_decay`) and \f$ w \f$ 1 up to \f$ \nu = 0.09 \f$, falling
     linearly to 0 at \f$ \nu = 0.11 \f$ (\f$ f = 1 \f$ from there on): fine organic detail,
     which the filter keeps eroding, gets fewer iterations than a piecewise smooth model at the
     same noise level, on which the filter soon settles;

@@ -259,12 +259,12 @@ inline unsigned nearest_on_ladder(double k)
   return best;
 }
 
-// The plain filter's decay (filter_decay) scales K at low noise: by (decay / 0.055)^(-0.375 w),
-// within [1/3, 3], where the weight w is 1 up to nu = 0.07 and falls linearly to 0 at nu = 0.11.
+// The plain filter's decay (filter_decay) scales K at low noise: by (decay / 0.055)^(-0.5 w),
+// within [1/3, 3], where the weight w is 1 up to nu = 0.09 and falls linearly to 0 at nu = 0.11.
 // At low noise the level alone cannot tell fine organic detail, which wants K 1, from a CAD
 // model, which wants K 2-3; above it, the level is what the best K follows.
-constexpr double decay_reference = 0.055, decay_exponent = 0.375;
-constexpr double decay_full_below = 0.07, decay_none_above = 0.11;
+constexpr double decay_reference = 0.055, decay_exponent = 0.5;
+constexpr double decay_full_below = 0.09, decay_none_above = 0.11;
 
 // w, of the level nu: where it is 0, the decay need not be measured.
 inline double decay_weight(double nu)
@@ -273,22 +273,23 @@ inline double decay_weight(double nu)
 }
 
 // Scheme I, plain filter: the value of the ladder nearest (in ratio) to
-// strength * 34 nu^1.2 tau^(1.5 min(1, isolated / 0.04)) * the decay's factor, tau within
+// strength * 34 nu^1.2 tau^(2 min(1, isolated / 0.06)) * the decay's factor, tau within
 // [0.5, 4]. The tail counts as far as the outliers are isolated ones (impulses), not sharp
 // features, which want fewer iterations at the same level. `decay` is filter_decay's, or
 // negative where it was not measured (no factor).
+constexpr double tail_exponent = 2.0, isolated_gate = 0.06;
 inline unsigned automatic_normal_iterations(const Noise_estimate& n, double strength,
                                             double decay = -1)
 {
   const double tau = std::min(4.0, std::max(0.5, n.tail));
-  const double gate = std::min(1.0, std::max(0.0, n.isolated) / 0.04);
+  const double gate = std::min(1.0, std::max(0.0, n.isolated) / isolated_gate);
   const double w = decay_weight(n.level);
   const double factor =
     decay > 0 && w > 0
       ? std::min(3.0, std::max(1.0 / 3.0, std::pow(decay / decay_reference, -decay_exponent * w)))
       : 1.0;
   return nearest_on_ladder(strength * 34.0 * std::pow(std::max(n.level, 0.0), 1.2) *
-                           std::pow(tau, 1.5 * gate) * factor);
+                           std::pow(tau, tail_exponent * gate) * factor);
 }
 
 // The guided method (patch guidance), Scheme I: the value of the ladder nearest (in ratio) to

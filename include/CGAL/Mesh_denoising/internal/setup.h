@@ -515,7 +515,7 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
 // The amount of smoothing, where the caller did not give it, from the noise level nu of the
 // input (estimate_noise, measured once: the level nu, the tail tau and the share of isolated
 // outliers i) and the caller's strength s (read_problem has chosen sigma_s already):
-// - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(1.5 min(1, i / 0.04)),
+// - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(2 min(1, i / 0.06)),
 //   times the filter's decay's factor at nu < 0.11 (automatic_normal_iterations);
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
 // - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2); on
