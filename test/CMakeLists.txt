@@ -104,7 +104,7 @@ if(TARGET bilateral_denoise)
                STDOUT "guided by patches.*guidance=patch sigma_s=0.28 \\(guided default\\).*neighborhood=radius radius=[0-9.e-]+ \\(automatic\\) normal_iterations=[0-9]+ \\(automatic\\) .*interleave=yes vertex_iterations=5")
   add_cli_test(planar 0 ARGS ${MESH_DENOISING_DATA_DIR}/lblock_noisy.off ${cli_dir}/planar.off
                OUTPUT ${cli_dir}/planar.off EXPECT_OUTPUT ON
-               STDOUT "planar share [0-9.]+ \\(measured\\).*guidance=patch \\(automatic: piecewise planar\\) sigma_s=0.12 \\(planar default\\).*normal_iterations=60 \\(automatic\\) .*vertex_iterations=20 \\(planar default\\)")
+               STDOUT "planar share [0-9.]+, curved share [0-9.e-]+ \\(measured\\).*guidance=patch \\(automatic: piecewise planar\\) sigma_s=0.12 \\(planar default\\).*normal_iterations=60 \\(automatic\\) .*vertex_iterations=20 \\(planar default\\)")
   add_cli_test(guided_global 0 ARGS ${noisy} ${cli_dir}/guided_global.off --guidance patch --scheme global --radius 0.01
                OUTPUT ${cli_dir}/guided_global.off EXPECT_OUTPUT ON STDOUT "neighborhood=radius radius=0.01 lambda=0.01 .automatic. interleave=no vertex_iterations=10")
   add_cli_test(interleaved_plain 0 ARGS ${noisy} ${cli_dir}/interleaved.off --interleave --neighborhood edge --normal-iterations 3

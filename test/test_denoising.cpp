@@ -1986,5 +1986,43 @@ TEST_CASE(piecewise_planar_inputs_get_the_planar_defaults)
   std::cout << "  shipped fandisk_noisy: planar share " << fandisk.planar_share << std::endl;
   CHECK(fandisk.planar_share >= 0 && fandisk.planar_share < 0.75 && !fandisk.piecewise_planar &&
         fandisk.guidance == MD::Guidance::none);
+  CHECK(a.curved_share >= 0 && a.curved_share < MD::internal::curved_share_below);
+  return 0;
+}
+
+// A part mostly of planes, with a cylindrical boss and a hole: its planar share alone would take
+// it as piecewise planar, and the guided method at the planar defaults would cut the boss and
+// the hole into facets. The curved share keeps it on the plain filter, closer to the ground
+// truth, at any scale and thread count.
+TEST_CASE(curved_parts_keep_the_plain_filter)
+{
+  const Mesh plate = load(shipped + "/plate.off");
+  for(const double level : {0.1, 0.2})
+  {
+    Mesh noisy = plate;
+    MD::add_noise(noisy, MD::Noise::gaussian, level, 7);
+    const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+    Mesh scaled = noisy;
+    for(auto v : vertices(scaled))
+      scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+    const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
+    const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(noisy);
+    Mesh automatic = noisy, planar = noisy;
+    CHECK(MD::denoise_mesh(automatic));
+    CHECK(MD::denoise_mesh(planar, params::guidance(MD::Guidance::patch).sigma_s(0.12)
+                                     .number_of_iterations(60).number_of_vertex_iterations(20)));
+    const double e_auto = errors(automatic, plate).ev, e_planar = errors(planar, plate).ev;
+    std::cout << std::setprecision(4) << "  plate at " << level << " mel: planar share "
+              << a.planar_share << ", curved share " << a.curved_share << "; E_v/mel: input "
+              << errors(noisy, plate).ev << ", defaults " << e_auto << ", planar defaults "
+              << e_planar << std::endl;
+    CHECK(a.planar_share >= MD::internal::planar_share_threshold);
+    CHECK(a.curved_share >= MD::internal::curved_share_below);
+    CHECK(!a.piecewise_planar && a.guidance == MD::Guidance::none && a.sigma_s == 0.4);
+    CHECK(std::abs(b.curved_share - a.curved_share) < 1e-9 && !b.piecewise_planar);
+    CHECK(c.curved_share == a.curved_share && !c.piecewise_planar);
+    CHECK(all_finite(automatic));
+    CHECK(e_auto < 0.85 * e_planar);
+  }
   return 0;
 }

@@ -113,7 +113,10 @@ void print_help(std::ostream& os)
         "                            where K is automatic and the input is piecewise planar: at\n"
         "                            least " << MD::internal::planar_share_threshold << " of its area has its normals, after five\n"
         "                            iterations of the plain filter, within 4 + 10 v degrees of\n"
-        "                            one of " << MD::internal::planar_planes << " directions (the planar share, printed) [automatic]\n"
+        "                            one of " << MD::internal::planar_planes << " directions (the planar share, printed),\n"
+        "                            and under " << MD::internal::curved_share_below << " of it is smoothly curved, its\n"
+        "                            neighbours' normals turning evenly around a face's (the\n"
+        "                            curved share, printed) [automatic]\n"
         "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
         "                            [automatic: from the noise level v, tail t and isolated\n"
         "                            outliers i (printed), the value of 1 2 3 5 7 10 14 20 30\n"
@@ -630,7 +633,8 @@ int run(Options o)
   if(a.filter_decay >= 0)
     report_out << "; filter decay " << a.filter_decay << " (measured)";
   if(a.planar_share >= 0)
-    report_out << "; planar share " << a.planar_share << " (measured)";
+    report_out << "; planar share " << a.planar_share << ", curved share " << a.curved_share
+               << " (measured)";
   report_out << "\n"
             << "parameters guidance=" << (guided ? "patch" : "none")
             << (o.guidance != MD::Guidance::automatic ? ""

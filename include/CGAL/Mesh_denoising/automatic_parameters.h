@@ -36,8 +36,13 @@ struct Automatic_parameters
   /// \f$ 4° + 10° \nu \f$ of one of 12 directions (`Guidance::automatic` where it measured
   /// `filter_decay`); -1 where it was not measured
   double planar_share = -1;
-  /// whether `planar_share` is at least 0.78: the input is taken as piecewise planar and
-  /// denoised with the guided method and the planar defaults (`automatic_parameters()`)
+  /// The share of the area that is smoothly curved, on the same normals: faces whose neighbours
+  /// across their edges turn evenly around them, as on a cylinder (`planar_share` measured it
+  /// too where it is not -1)
+  double curved_share = -1;
+  /// whether `planar_share` is at least 0.78 and `curved_share` under 0.02: the input is taken as
+  /// piecewise planar and denoised with the guided method and the planar defaults
+  /// (`automatic_parameters()`)
   bool piecewise_planar = false;
   Scheme scheme = Scheme::local; ///< the normal filter: Scheme I or Scheme II
   Guidance guidance = Guidance::none; ///< `Guidance::none` also with a `guidance_normal_map`
@@ -70,6 +75,7 @@ inline Automatic_parameters parameters_used(const Settings& s, const Problem& p,
   a.isolated_outliers = n.isolated;
   a.filter_decay = p.decay;
   a.planar_share = p.planar_share;
+  a.curved_share = p.curved_share;
   a.piecewise_planar = p.piecewise_planar;
   a.scheme = s.scheme;
   a.guidance = s.guide == Guide_kind::patch ? Guidance::patch : Guidance::none;
@@ -144,8 +150,9 @@ double estimate_noise_level(const TriangleMesh& tm,
     \f$ \nu \ge 0.28 \f$; below, where `number_of_iterations` is automatic too, the plain
     filter's first five iterations (those `filter_decay` measures, and its run goes on from) tell
     whether the input is piecewise planar: `Guidance::patch` if at least 78% of the area has
-    its normal within \f$ 4° + 10° \nu \f$ of one of 12 directions (`planar_share`),
-    `Guidance::none` otherwise;
+    its normal within \f$ 4° + 10° \nu \f$ of one of 12 directions (`planar_share`) and under
+    2% is smoothly curved (`curved_share`: the planar defaults would cut a boss or a hole into
+    facets), `Guidance::none` otherwise;
   - patch guidance, Scheme I: the value of the ladder nearest in ratio to
     \f$ s \max(3, 30 (\nu / 0.28)^2) \f$ rounds; a guidance field: \f$ 30 s \f$ rounds;
     guided Scheme II: \f$ \lambda = 0.01 / s \f$;

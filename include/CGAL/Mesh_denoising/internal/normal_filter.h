@@ -588,6 +588,56 @@ inline double planar_share(const std::vector<Vec3>& normals, const std::vector<d
   return share / total;
 }
 
+// The share of the area that is smoothly curved, measured on the same normals as planar_share:
+// the faces (of `in_region`, all if empty) whose normal turns by more than half `tolerance`
+// against one of the faces across its edges, by less than 0.5 radians against each (a crease
+// turns more), and whose neighbours' mean normal lies within curved_evenness of that largest turn
+// of its own. On a cylinder or a sphere the neighbours turn evenly around the face, so their mean
+// stays close to it; a face left tilted by noise, or one beside a crease, differs from that mean
+// about as much as from its most different neighbour. A surface of planes whose filtered normals
+// gather at a few directions can still have curved parts (the bosses and holes of a machined
+// part) that the guided method at the planar defaults would cut into facets; this measures them
+// (curved_share_below in setup.h). Faces on a border or on an edge of three or more faces do
+// not count. Every stride-th face is measured, as in planar_share; deterministic and invariant
+// to scale.
+constexpr double curved_evenness = 0.05;
+inline double curved_share(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                           const std::vector<double>& areas, const std::vector<char>& in_region,
+                           double tolerance, std::size_t samples = 20000)
+{
+  const std::size_t n = normals.size();
+  const std::size_t stride = std::max<std::size_t>(1, (n + samples - 1) / std::max<std::size_t>(1, samples));
+  const double least_turn = 0.5 * tolerance, most_turn = 0.5;
+  double total = 0, curved = 0;
+  for(std::size_t f = 0; f < n; f += stride)
+  {
+    if(!in_region.empty() && !in_region[f])
+      continue;
+    if(!(areas[f] > 0))
+      continue;
+    total += areas[f];
+    Vec3 mean;
+    double turn = 0;
+    bool inner = true;
+    for(int k = 0; k < 3 && inner; ++k)
+    {
+      const Index g = face_across(m, f, k);
+      if(g == no_face || g == many_faces)
+        inner = false;
+      else
+      {
+        mean += normals[g];
+        turn = std::max(turn, std::acos(std::min(1.0, std::max(-1.0, dot(normals[g], normals[f])))));
+      }
+    }
+    if(!inner || !(turn > least_turn) || !(turn < most_turn) || !normalize(mean))
+      continue;
+    if(std::acos(std::min(1.0, dot(mean, normals[f]))) < curved_evenness * turn)
+      curved += areas[f];
+  }
+  return total > 0 ? curved / total : 0.0;
+}
+
 } // namespace internal
 } // namespace Mesh_denoising
 } // namespace CGAL

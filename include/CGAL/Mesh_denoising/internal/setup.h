@@ -103,8 +103,13 @@ constexpr double guided_from_noise_level = 0.28;
 // on the benchmark's one planar model (twelve) against its 67 cases of the other models; the
 // settings on twelve and on planar shapes made for the purpose, and checked on two more
 // (doc/results.md, "Piecewise planar inputs").
+// An input with curved parts is not taken as piecewise planar, whatever its planar share: where
+// curved_share (normal_filter.h) measures at least curved_share_below of its area, the guided
+// method at the planar defaults would cut the curved parts into facets (a plate with a boss and a
+// hole, 0.86-0.88 of whose area lies on its planes: doc/results.md, "Piecewise planar inputs").
 constexpr unsigned planar_planes = 12;
 constexpr double planar_share_threshold = 0.78;
+constexpr double curved_share_below = 0.02;
 constexpr double planar_sigma_s = 0.12;
 constexpr unsigned planar_rounds = 60;
 constexpr unsigned planar_vertex_iterations = 20;
@@ -309,6 +314,7 @@ struct Problem
   // kept for resolve_automatic, with the plain filter's field it was run on
   std::optional<Filter_decay> trial;
   double planar_share = -1; // -1: not measured
+  double curved_share = -1; // -1: not measured
   bool piecewise_planar = false;
   bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
   Guide_kind guide_kind = Guide_kind::normals;
@@ -471,7 +477,8 @@ with_guidance(const NamedParameters& np, Guidance g)
 
 // Guidance::automatic (the default) resolved for `tm`: in the local scheme, Guidance::patch if
 // the noise level of the input is at least guided_from_noise_level or, where the number of
-// iterations is automatic, if the plain filter's trial finds the input piecewise planar
+// iterations is automatic, if the plain filter's trial finds the input piecewise planar (and
+// without curved parts: curved_share_below)
 // (planar_share_threshold), else Guidance::none; the
 // global scheme, or a guidance_normal_map, gives Guidance::none (the field, if any, is read by
 // read_settings). Another value is returned as given. Where the choice measured the noise
@@ -502,7 +509,9 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
   p.trial = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
   p.planar_share = planar_share(p.trial->last, p.field.areas, p.mesh.in_region, planar_planes,
                                 planar_tolerance(p.noise.level));
-  if(!(p.planar_share >= planar_share_threshold))
+  p.curved_share = curved_share(p.mesh, p.trial->last, p.field.areas, p.mesh.in_region,
+                                planar_tolerance(p.noise.level));
+  if(!(p.planar_share >= planar_share_threshold) || !(p.curved_share < curved_share_below))
     return Guidance::none;
   // the guided method's field is read afresh; the mesh and the noise estimate stay
   p.piecewise_planar = true;
