@@ -81,7 +81,7 @@ if(TARGET bilateral_denoise)
 
   add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*automatic.*--adaptive-sigma-c.*--guidance none.patch.automatic.*--lambda L.*automatic.*--strength S.*--radius R.*--interleave.*--fixed-weights.*--keep-fold-overs.*folded")
   add_cli_test(local 0 ARGS ${noisy} ${cli_dir}/local.off OUTPUT ${cli_dir}/local.off EXPECT_OUTPUT ON
-               STDOUT "12946 faces.*local \\(Scheme I\\).*guidance=none \\(automatic\\) sigma_s=[0-9.]+ \\(automatic\\) sigma_c=[0-9.e-]+ \\(automatic\\) neighborhood=vertex.*recompute_weights=yes.*interleave=no.*repair_fold_overs=yes.*folded +105 faces in the input, [0-9]+ in the output.*denoise [0-9.]+ s")
+               STDOUT "12946 faces.*local \\(Scheme I\\).*guidance=none \\(automatic\\) sigma_s=0.3 \\(automatic: mostly planar\\) sigma_c=[0-9.e-]+ \\(automatic\\) neighborhood=vertex normal_iterations=[0-9]+ \\(automatic: mostly planar\\) recompute_weights=yes.*interleave=no.*repair_fold_overs=yes.*folded +105 faces in the input, [0-9]+ in the output.*denoise [0-9.]+ s")
   add_cli_test(adaptive_sigma_c 0 ARGS ${noisy} ${cli_dir}/adaptive.off --adaptive-sigma-c OUTPUT ${cli_dir}/adaptive.off
                EXPECT_OUTPUT ON STDOUT "sigma_c=[0-9.e-]+ \\(automatic\\) scaled by the local spacing neighborhood=vertex")
   add_cli_test(keep_fold_overs 0 ARGS ${noisy} ${cli_dir}/kept.off --keep-fold-overs OUTPUT ${cli_dir}/kept.off

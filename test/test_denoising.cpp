@@ -291,12 +291,17 @@ TEST_CASE(automatic_sigmas)
             << ")" << std::endl;
   CHECK(clean_s == 0.4 && mild_s == 0.4 && strong_s == 0.6);
 
-  // omitting sigma_s and sigma_c is passing the automatic values
+  // omitting sigma_s and sigma_c is passing the automatic values (the global scheme; the local
+  // one replaces sigma_s on a mostly planar input, as automatic_parameters reports)
   const MD::Automatic_sigmas a = MD::automatic_sigmas(mild);
+  const auto global = params::scheme(MD::Scheme::global);
   Mesh r1 = mild, r2 = mild;
-  CHECK(MD::denoise_mesh(r1));
-  CHECK(MD::denoise_mesh(r2, params::sigma_s(a.sigma_s).sigma_c(a.sigma_c)));
+  CHECK(MD::denoise_mesh(r1, global));
+  CHECK(MD::denoise_mesh(r2, global.sigma_s(a.sigma_s).sigma_c(a.sigma_c)));
   CHECK(same_points(r1, r2));
+  const MD::Automatic_parameters local = MD::automatic_parameters(mild);
+  CHECK(local.sigma_c == a.sigma_c &&
+        local.sigma_s == (local.mostly_planar ? MD::internal::mostly_planar_sigma_s : a.sigma_s));
   return 0;
 }
 
@@ -1738,7 +1743,9 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
     CHECK(MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel, plain));
     CHECK(same_points(automatic, by_hand));
     CHECK(same_points(automatic, parallel));
-    CHECK(MD::automatic_parameters(noisy, plain).filter_decay == -1);
+    // measured wherever sigma_s is automatic too below 0.28 (the trial of the shares)
+    CHECK(MD::automatic_parameters(noisy, plain).filter_decay > 0);
+    CHECK(MD::automatic_parameters(noisy, plain.sigma_s(0.4)).filter_decay == -1);
     CHECK(MD::automatic_parameters(low, plain.number_of_iterations(3)).filter_decay == -1);
     CHECK(MD::automatic_parameters(low, params::scheme(MD::Scheme::global)).filter_decay == -1);
   }
@@ -1862,6 +1869,77 @@ TEST_CASE(low_noise_iterations_follow_the_filter_decay)
     CHECK(organic ? a.number_of_iterations < level_alone : a.number_of_iterations > level_alone);
     CHECK(ev < ev_alone);
   }
+  return 0;
+}
+
+// A CAD model whose trial finds it mostly planar (a planar share of 0.5 or more, below the
+// piecewise planar test) and whose noise has few isolated outliers runs the plain filter at a
+// narrower range with more iterations: the same bits as those values given by hand, at any scale
+// and thread count; impulsive noise on the same model keeps the plain defaults.
+TEST_CASE(mostly_planar_inputs_get_a_narrower_range)
+{
+  const Mesh noisy = load(shipped + "/fandisk_noisy.off");
+  const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+  const MD::internal::Noise_estimate n = noise_of(a);
+  const unsigned plain_k = MD::internal::automatic_normal_iterations(n, 1.0, a.filter_decay);
+  std::cout << "  shipped fandisk_noisy: planar share " << a.planar_share << ", isolated outliers "
+            << a.isolated_outliers << ", sigma_s " << a.sigma_s << ", K " << a.number_of_iterations
+            << " (plain rule " << plain_k << ")" << std::endl;
+  CHECK(a.mostly_planar && !a.piecewise_planar && a.guidance == MD::Guidance::none);
+  CHECK(a.planar_share >= MD::internal::mostly_planar_share &&
+        a.isolated_outliers < MD::internal::mostly_planar_isolated);
+  CHECK(a.sigma_s == MD::internal::mostly_planar_sigma_s);
+  CHECK(a.number_of_iterations ==
+        MD::internal::nearest_on_ladder(plain_k * MD::internal::mostly_planar_factor(a.noise_level)));
+  CHECK(a.number_of_iterations > plain_k);
+  Mesh scaled = noisy;
+  for(auto v : vertices(scaled))
+    scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+  const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
+  const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(noisy);
+  CHECK(b.mostly_planar && b.number_of_iterations == a.number_of_iterations && b.sigma_s == a.sigma_s);
+  CHECK(c.mostly_planar && c.number_of_iterations == a.number_of_iterations);
+  Mesh automatic = noisy, by_hand = noisy, parallel = noisy;
+  CHECK(MD::denoise_mesh(automatic));
+  CHECK(MD::denoise_mesh(by_hand, params::guidance(MD::Guidance::none).sigma_s(a.sigma_s)
+                                    .number_of_iterations(a.number_of_iterations)));
+  CHECK(MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel));
+  CHECK(same_points(automatic, by_hand) && same_points(automatic, parallel));
+  CHECK(all_finite(automatic));
+  // a sigma_s given, or K given: not mostly planar
+  CHECK(!MD::automatic_parameters(noisy, params::sigma_s(0.4)).mostly_planar);
+  CHECK(!MD::automatic_parameters(noisy, params::number_of_iterations(7)).mostly_planar);
+  // impulses: isolated outliers, the plain defaults
+  Mesh impulses = load(shipped + "/fandisk.off");
+  MD::add_noise(impulses, MD::Noise::impulsive, 0.5, 11, 0.1);
+  const MD::Automatic_parameters i = MD::automatic_parameters(impulses);
+  std::cout << "  fandisk with impulses: isolated outliers " << i.isolated_outliers << std::endl;
+  CHECK(i.isolated_outliers >= MD::internal::mostly_planar_isolated && !i.mostly_planar &&
+        i.sigma_s == 0.4);
+  return 0;
+}
+
+// On block_sn-n1, a scan of a machined block, the mostly planar defaults come closer to the
+// ground truth than the plain filter's defaults.
+TEST_CASE(mostly_planar_defaults_on_a_scanned_block)
+{
+  if(!have_shared_data())
+    return test::skipped;
+  const Mesh truth = load(shared + "/clean/block.obj");
+  const Mesh noisy = load(shared + "/noisy/block_sn-n1.obj");
+  const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+  const MD::internal::Noise_estimate n = noise_of(a);
+  const unsigned plain_k = MD::internal::automatic_normal_iterations(n, 1.0, a.filter_decay);
+  Mesh automatic = noisy, plain = noisy;
+  CHECK(MD::denoise_mesh(automatic));
+  CHECK(MD::denoise_mesh(plain, params::guidance(MD::Guidance::none).sigma_s(0.4)
+                                  .number_of_iterations(plain_k)));
+  const double e_auto = errors(automatic, truth).ev, e_plain = errors(plain, truth).ev;
+  std::cout << std::setprecision(4) << "  block_sn-n1: K " << a.number_of_iterations << " at sigma_s "
+            << a.sigma_s << ", E_v/mel " << e_auto << " (plain defaults, K " << plain_k << ": "
+            << e_plain << ")" << std::endl;
+  CHECK(a.mostly_planar);
+  CHECK(e_auto < 0.97 * e_plain);
   return 0;
 }
 
@@ -2018,7 +2096,7 @@ TEST_CASE(curved_parts_keep_the_plain_filter)
               << e_planar << std::endl;
     CHECK(a.planar_share >= MD::internal::planar_share_threshold);
     CHECK(a.curved_share >= MD::internal::curved_share_below);
-    CHECK(!a.piecewise_planar && a.guidance == MD::Guidance::none && a.sigma_s == 0.4);
+    CHECK(!a.piecewise_planar && a.guidance == MD::Guidance::none);
     CHECK(std::abs(b.curved_share - a.curved_share) < 1e-9 && !b.piecewise_planar);
     CHECK(c.curved_share == a.curved_share && !c.piecewise_planar);
     CHECK(all_finite(automatic));

@@ -91,6 +91,8 @@ void print_help(std::ostream& os)
         "                            (Scheme II) [local]\n"
         "  --sigma-s S               range width on normal (or guidance) differences, > 0\n"
         "                            [automatic: 0.4, or 0.6 from a noise level of 0.5 on;\n"
+        "                            mostly planar (planar share at least " << MD::internal::mostly_planar_share << ", isolated\n"
+        "                            outliers under " << MD::internal::mostly_planar_isolated << ") " << MD::internal::mostly_planar_sigma_s << ";\n"
         "                            guided "
      << MD::internal::guided_sigma_s << ", piecewise planar " << MD::internal::planar_sigma_s << "]\n"
         "  --sigma-c C               spatial width, in mesh units, > 0\n"
@@ -123,7 +125,8 @@ void print_help(std::ostream& os)
         "                            40 nearest to 34 x S x v^1.2 x t^(2 min(1, i/0.06)),\n"
         "                            times (d/0.055)^(-0.5 w) below v = 0.11, with d how\n"
         "                            quickly the filter settles (printed) and w from 1 at\n"
-        "                            v = 0.09 to 0 at v = 0.11;\n"
+        "                            v = 0.09 to 0 at v = 0.11; mostly planar: that times\n"
+        "                            min(2, max(1, 1 + 5 (v - 0.06))), to the nearest value;\n"
         "                            guided: nearest to S x max(3, 30 (v/0.28)^2);\n"
         "                            piecewise planar: " << MD::internal::planar_rounds << " x S]\n"
         "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
@@ -633,15 +636,19 @@ int run(Options o)
   if(a.filter_decay >= 0)
     report_out << "; filter decay " << a.filter_decay << " (measured)";
   if(a.planar_share >= 0)
-    report_out << "; planar share " << a.planar_share << ", curved share " << a.curved_share
-               << " (measured)";
+  {
+    report_out << "; planar share " << a.planar_share;
+    if(a.curved_share >= 0)
+      report_out << ", curved share " << a.curved_share;
+    report_out << " (measured)";
+  }
   report_out << "\n"
             << "parameters guidance=" << (guided ? "patch" : "none")
             << (o.guidance != MD::Guidance::automatic ? ""
                 : (a.piecewise_planar ? " (automatic: piecewise planar)" : " (automatic)"))
             << " sigma_s=" << a.sigma_s
             << (o.sigma_s ? "" : (guided ? (a.piecewise_planar ? " (planar default)" : " (guided default)")
-                                         : " (automatic)"))
+                                         : (a.mostly_planar ? " (automatic: mostly planar)" : " (automatic)")))
             << " sigma_c=" << a.sigma_c << (o.sigma_c ? "" : " (automatic)")
             << (a.adaptive_sigma_c ? " scaled by the local spacing" : "")
             << (a.adaptive_sigma_c && !o.adaptive_sigma_c ? " (automatic)" : "")
@@ -650,7 +657,7 @@ int run(Options o)
     report_out << " radius=" << a.neighborhood_radius << (o.radius ? "" : " (automatic)");
   if(local)
     report_out << " normal_iterations=" << a.number_of_iterations
-              << (o.normal_iterations ? "" : " (automatic)")
+              << (o.normal_iterations ? "" : (a.mostly_planar ? " (automatic: mostly planar)" : " (automatic)"))
               << " recompute_weights=" << (a.recompute_weights ? "yes" : "no");
   else
     report_out << " lambda=" << a.lambda << (o.lambda ? "" : " (automatic)");

@@ -28,22 +28,27 @@ struct Automatic_parameters
   double isolated_outliers = 0;
   /// Scheme I, plain filter: how quickly the filter settles, the area-weighted mean angle the
   /// normals turn in its fifth iteration over that of its first (recomputed weights), which
-  /// scales the automatic number of iterations under a noise level of 0.11; measured where the
-  /// guidance is automatic and the noise level under 0.28, or the guidance none and the level
-  /// under 0.11, with `number_of_iterations` automatic in both; -1 where it was not measured
+  /// scales the automatic number of iterations under a noise level of 0.11; measured where
+  /// `number_of_iterations` is automatic and the noise level under 0.28 (with the guidance
+  /// automatic, or with `sigma_s` automatic: the trial of the shares below), or under 0.11;
+  /// -1 where it was not measured
   double filter_decay = -1;
   /// The share of the area whose normals, after the same five iterations, lie within
-  /// \f$ 4° + 10° \nu \f$ of one of 12 directions (`Guidance::automatic` where it measured
-  /// `filter_decay`); -1 where it was not measured
+  /// \f$ 4° + 10° \nu \f$ of one of 12 directions (where `filter_decay` was measured with
+  /// `Guidance::automatic` or an automatic `sigma_s`); -1 where it was not measured
   double planar_share = -1;
   /// The share of the area that is smoothly curved, on the same normals: faces whose neighbours
-  /// across their edges turn evenly around them, as on a cylinder (`planar_share` measured it
-  /// too where it is not -1)
+  /// across their edges turn evenly around them, as on a cylinder; measured where `planar_share`
+  /// is at least 0.78, -1 elsewhere
   double curved_share = -1;
   /// whether `planar_share` is at least 0.78 and `curved_share` under 0.02: the input is taken as
   /// piecewise planar and denoised with the guided method and the planar defaults
   /// (`automatic_parameters()`)
   bool piecewise_planar = false;
+  /// whether the input is taken as mostly planar: not piecewise planar, a `planar_share` of at
+  /// least 0.5, and `isolated_outliers` under 0.035; the plain filter then runs at `sigma_s` 0.3
+  /// with more iterations (`automatic_parameters()`)
+  bool mostly_planar = false;
   Scheme scheme = Scheme::local; ///< the normal filter: Scheme I or Scheme II
   Guidance guidance = Guidance::none; ///< `Guidance::none` also with a `guidance_normal_map`
   Face_neighborhood face_neighborhood = Face_neighborhood::vertex; ///< the faces a face is filtered with
@@ -76,6 +81,7 @@ inline Automatic_parameters parameters_used(const Settings& s, const Problem& p,
   a.filter_decay = p.decay;
   a.planar_share = p.planar_share;
   a.curved_share = p.curved_share;
+  a.mostly_planar = p.mostly_planar;
   a.piecewise_planar = p.piecewise_planar;
   a.scheme = s.scheme;
   a.guidance = s.guide == Guide_kind::patch ? Guidance::patch : Guidance::none;
@@ -153,6 +159,11 @@ double estimate_noise_level(const TriangleMesh& tm,
     its normal within \f$ 4° + 10° \nu \f$ of one of 12 directions (`planar_share`) and under
     2% is smoothly curved (`curved_share`: the planar defaults would cut a boss or a hole into
     facets), `Guidance::none` otherwise;
+  - a mostly planar input (found so by the same trial: not piecewise planar, a planar share of
+    at least 0.5, and \f$ i < 0.035 \f$, so that the tail of the residuals comes from features,
+    not impulses), plain filter: `sigma_s` 0.3, and `number_of_iterations` the ladder value
+    nearest to the rule's K times \f$ \min(2, \max(1, 1 + 5 (\nu - 0.06))) \f$: a narrower
+    range keeps a CAD model's edges and needs more iterations;
   - patch guidance, Scheme I: the value of the ladder nearest in ratio to
     \f$ s \max(3, 30 (\nu / 0.28)^2) \f$ rounds; a guidance field: \f$ 30 s \f$ rounds;
     guided Scheme II: \f$ \lambda = 0.01 / s \f$;

@@ -44,7 +44,9 @@ struct Automatic_sigmas
 {
   /// \f$ \sigma_s \f$: 0.4, or 0.6 where the noise level of the input
   /// (`estimate_noise_level()`) is 0.5 mean edge lengths or more. Chosen with the benchmark
-  /// suite (doc/results.md, "Automatic parameters").
+  /// suite (doc/results.md, "Automatic parameters"). The local scheme, where the number of
+  /// iterations is automatic too, replaces it by 0.3 on a mostly planar input
+  /// (`Automatic_parameters::mostly_planar`, which `automatic_parameters()` measures).
   double sigma_s = 0;
   /// \f$ \sigma_c \f$: the mean distance between the centroids of the pairs of faces sharing
   /// an edge (Zheng et al., Sec. 3); 0 if no two faces share an edge. With `adaptive_sigma_c`,
@@ -56,7 +58,8 @@ struct Automatic_sigmas
   \ingroup PkgMeshDenoisingRef
 
   Returns the \f$ \sigma_s \f$ and \f$ \sigma_c \f$ that `filter_face_normals_local()`,
-  `filter_face_normals_global()` and `denoise_mesh()` use for `tm` when the caller gives none.
+  `filter_face_normals_global()` and `denoise_mesh()` use for `tm` when the caller gives none,
+  but for a mostly planar input in the local scheme (`Automatic_sigmas::sigma_s`).
 
   \tparam TriangleMesh a model of `FaceListGraph`
   \param tm the mesh

@@ -113,6 +113,23 @@ constexpr double curved_share_below = 0.02;
 constexpr double planar_sigma_s = 0.12;
 constexpr unsigned planar_rounds = 60;
 constexpr unsigned planar_vertex_iterations = 20;
+// The plain filter, Scheme I, where K and sigma_s are automatic and nu < guided_from_noise_level:
+// where the trial (the automatic guidance's, or the same iterations run by resolve_automatic)
+// finds the input mostly planar (a planar share of at least mostly_planar_share, and not taken as
+// piecewise planar by the automatic guidance) and its noise has few isolated outliers (under
+// mostly_planar_isolated: the tail of its residuals comes from features, not impulses), the plain
+// filter's defaults are those of a CAD model: sigma_s mostly_planar_sigma_s, and K the plain
+// rule's times mostly_planar_factor(nu) (to the nearest ladder value), each where the caller gave
+// none. A narrower range keeps a CAD model's edges, and needs more iterations for the same
+// smoothing. Fitted with the benchmark suite on block and fandisk, the benchmark's two models in
+// that range (doc/results.md, "Mostly planar inputs").
+constexpr double mostly_planar_share = 0.5;
+constexpr double mostly_planar_isolated = 0.035;
+constexpr double mostly_planar_sigma_s = 0.3;
+inline double mostly_planar_factor(double nu)
+{
+  return std::min(2.0, std::max(1.0, 1.0 + 5.0 * (nu - 0.06)));
+}
 // the tolerance, in radians: 4 degrees and 10 more per mean edge length of noise level
 inline double planar_tolerance(double nu)
 {
@@ -316,6 +333,7 @@ struct Problem
   double planar_share = -1; // -1: not measured
   double curved_share = -1; // -1: not measured
   bool piecewise_planar = false;
+  bool mostly_planar = false; // the plain filter with the defaults of a mostly planar input
   bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
   Guide_kind guide_kind = Guide_kind::normals;
   std::vector<Vec3> guidance_field; // guidance_normal_map, unit vectors
@@ -509,9 +527,12 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
   p.trial = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
   p.planar_share = planar_share(p.trial->last, p.field.areas, p.mesh.in_region, planar_planes,
                                 planar_tolerance(p.noise.level));
+  if(!(p.planar_share >= planar_share_threshold))
+    return Guidance::none;
+  // measured only where it decides
   p.curved_share = curved_share(p.mesh, p.trial->last, p.field.areas, p.mesh.in_region,
                                 planar_tolerance(p.noise.level));
-  if(!(p.planar_share >= planar_share_threshold) || !(p.curved_share < curved_share_below))
+  if(!(p.curved_share < curved_share_below))
     return Guidance::none;
   // the guided method's field is read afresh; the mesh and the noise estimate stay
   p.piecewise_planar = true;
@@ -525,7 +546,8 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
 // input (estimate_noise, measured once: the level nu, the tail tau and the share of isolated
 // outliers i) and the caller's strength s (read_problem has chosen sigma_s already):
 // - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(2 min(1, i / 0.06)),
-//   times the filter's decay's factor at nu < 0.11 (automatic_normal_iterations);
+//   times the filter's decay's factor at nu < 0.11 (automatic_normal_iterations), and on a mostly
+//   planar input (resolve_guidance) times mostly_planar_factor(nu);
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
 // - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2); on
 //   a piecewise planar input (resolve_guidance), planar_rounds * s;
@@ -545,16 +567,39 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
   {
     if(!s.iterations_given)
     {
-      // the trial of the automatic guidance, if it ran, else the decay's own where K needs it
+      // the trial of the automatic guidance, if it ran, else the same iterations here where K
+      // needs the decay or sigma_s is automatic below guided_from_noise_level (for the shares)
+      const bool sigma_automatic = !(s.sigma_s > 0);
       Filter_decay d;
       if(p.trial)
         d = std::move(*p.trial);
-      else if(decay_weight(p.noise.level) > 0)
+      else if(decay_weight(p.noise.level) > 0 ||
+              (sigma_automatic && p.noise.level < guided_from_noise_level))
+      {
         d = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
+        if(sigma_automatic)
+        {
+          p.planar_share = planar_share(d.last, p.field.areas, p.mesh.in_region, planar_planes,
+                                        planar_tolerance(p.noise.level));
+          if(p.planar_share >= planar_share_threshold) // as resolve_guidance measures it
+            p.curved_share = curved_share(p.mesh, d.last, p.field.areas, p.mesh.in_region,
+                                          planar_tolerance(p.noise.level));
+        }
+      }
       p.trial.reset();
       p.decay = d.decay;
       s.normal_iterations = automatic_normal_iterations(p.noise, s.strength, p.decay);
-      if(s.recompute_weights && !s.interleave)
+      // a mostly planar input: the narrower range, with more iterations; the trial ran at the
+      // automatic sigma_s, so the run starts afresh
+      p.mostly_planar = sigma_automatic && p.planar_share >= mostly_planar_share &&
+                        p.noise.isolated < mostly_planar_isolated;
+      if(p.mostly_planar)
+      {
+        p.sigma_s = mostly_planar_sigma_s;
+        s.normal_iterations = nearest_on_ladder(double(s.normal_iterations) *
+                                                mostly_planar_factor(p.noise.level));
+      }
+      if(s.recompute_weights && !s.interleave && !p.mostly_planar)
       {
         p.filtered = d.normals_after(s.normal_iterations, exec);
         p.filtered_iterations = p.filtered.empty() ? 0 : s.normal_iterations;
