@@ -482,6 +482,13 @@ inline Filter_decay filter_decay(const Normal_field& field, const std::vector<ch
   return d;
 }
 
+// The step between the faces planar_share and curved_share measure: every face up to `samples`
+// faces, then evenly spaced so that at most `samples` are.
+inline std::size_t sample_stride(std::size_t n, std::size_t samples)
+{
+  return std::max<std::size_t>(1, (n + samples - 1) / std::max<std::size_t>(1, samples));
+}
+
 // The share of the area of a piecewise planar surface: how much of the area of the faces of
 // `in_region` (all if empty) has its normal within `tolerance` (radians) of one of `planes`
 // directions, found one after the other: each is the densest cell of a grid on the faces of the
@@ -500,7 +507,7 @@ inline double planar_share(const std::vector<Vec3>& normals, const std::vector<d
                            std::size_t samples = 20000)
 {
   const std::size_t n = normals.size();
-  const std::size_t stride = std::max<std::size_t>(1, (n + samples - 1) / std::max<std::size_t>(1, samples));
+  const std::size_t stride = sample_stride(n, samples);
   const double cos_tolerance = std::cos(tolerance), cell = std::tan(tolerance);
   // each face's cell: the cube face its normal points through (the axis of its largest
   // component and that component's sign), then the two other components over it, in cells
@@ -606,7 +613,7 @@ inline double curved_share(const Flat_mesh& m, const std::vector<Vec3>& normals,
                            double tolerance, std::size_t samples = 20000)
 {
   const std::size_t n = normals.size();
-  const std::size_t stride = std::max<std::size_t>(1, (n + samples - 1) / std::max<std::size_t>(1, samples));
+  const std::size_t stride = sample_stride(n, samples);
   const double least_turn = 0.5 * tolerance, most_turn = 0.5;
   double total = 0, curved = 0;
   for(std::size_t f = 0; f < n; f += stride)

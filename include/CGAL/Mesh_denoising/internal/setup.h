@@ -493,11 +493,21 @@ with_guidance(const NamedParameters& np, Guidance g)
   return Named_parameters<Guidance, internal_np::guidance_t, NamedParameters>(g, np);
 }
 
+// The shares of `p` on the trial's normals `normals` (planar_share, and where it reaches
+// planar_share_threshold, curved_share, which only decides there).
+inline void measure_shares(Problem& p, const std::vector<Vec3>& normals)
+{
+  const double tolerance = planar_tolerance(p.noise.level);
+  p.planar_share =
+    planar_share(normals, p.field.areas, p.mesh.in_region, planar_planes, tolerance);
+  if(p.planar_share >= planar_share_threshold)
+    p.curved_share = curved_share(p.mesh, normals, p.field.areas, p.mesh.in_region, tolerance);
+}
+
 // Guidance::automatic (the default) resolved for `tm`: in the local scheme, Guidance::patch if
 // the noise level of the input is at least guided_from_noise_level or, where the number of
-// iterations is automatic, if the plain filter's trial finds the input piecewise planar (and
-// without curved parts: curved_share_below)
-// (planar_share_threshold), else Guidance::none; the
+// iterations is automatic, if the plain filter's trial finds the input piecewise planar
+// (planar_share_threshold, and no curved parts: curved_share_below), else Guidance::none; the
 // global scheme, or a guidance_normal_map, gives Guidance::none (the field, if any, is read by
 // read_settings). Another value is returned as given. Where the choice measured the noise
 // level, `read` receives the mesh it read, with the level, for read_field.
@@ -525,14 +535,8 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
   Problem& p = *read;
   read_field(tm, read_settings(plain), plain, p, exec);
   p.trial = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
-  p.planar_share = planar_share(p.trial->last, p.field.areas, p.mesh.in_region, planar_planes,
-                                planar_tolerance(p.noise.level));
-  if(!(p.planar_share >= planar_share_threshold))
-    return Guidance::none;
-  // measured only where it decides
-  p.curved_share = curved_share(p.mesh, p.trial->last, p.field.areas, p.mesh.in_region,
-                                planar_tolerance(p.noise.level));
-  if(!(p.curved_share < curved_share_below))
+  measure_shares(p, p.trial->last);
+  if(!(p.planar_share >= planar_share_threshold) || !(p.curved_share < curved_share_below))
     return Guidance::none;
   // the guided method's field is read afresh; the mesh and the noise estimate stay
   p.piecewise_planar = true;
@@ -547,7 +551,8 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
 // outliers i) and the caller's strength s (read_problem has chosen sigma_s already):
 // - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(2 min(1, i / 0.06)),
 //   times the filter's decay's factor at nu < 0.11 (automatic_normal_iterations), and on a mostly
-//   planar input (resolve_guidance) times mostly_planar_factor(nu);
+//   planar input (mostly_planar_share, decided here from the trial's planar share) times
+//   mostly_planar_factor(nu), at sigma_s mostly_planar_sigma_s;
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
 // - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2); on
 //   a piecewise planar input (resolve_guidance), planar_rounds * s;
@@ -578,13 +583,7 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
       {
         d = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
         if(sigma_automatic)
-        {
-          p.planar_share = planar_share(d.last, p.field.areas, p.mesh.in_region, planar_planes,
-                                        planar_tolerance(p.noise.level));
-          if(p.planar_share >= planar_share_threshold) // as resolve_guidance measures it
-            p.curved_share = curved_share(p.mesh, d.last, p.field.areas, p.mesh.in_region,
-                                          planar_tolerance(p.noise.level));
-        }
+          measure_shares(p, d.last);
       }
       p.trial.reset();
       p.decay = d.decay;
