@@ -82,6 +82,17 @@ if(TARGET bilateral_denoise)
   add_cli_test(help 0 ARGS --help STDOUT "--sigma-s S.*automatic.*--adaptive-sigma-c.*--guidance none.patch.automatic.*--lambda L.*automatic.*--strength S.*--radius R.*--interleave.*--fixed-weights.*--keep-fold-overs.*folded")
   add_cli_test(local 0 ARGS ${noisy} ${cli_dir}/local.off OUTPUT ${cli_dir}/local.off EXPECT_OUTPUT ON
                STDOUT "12946 faces.*local \\(Scheme I\\).*guidance=none \\(automatic\\) sigma_s=0.3 \\(automatic: mostly planar\\) sigma_c=[0-9.e-]+ \\(automatic\\) neighborhood=vertex normal_iterations=[0-9]+ \\(automatic: mostly planar\\) recompute_weights=yes.*interleave=no.*repair_fold_overs=yes.*folded +105 faces in the input, [0-9]+ in the output.*denoise [0-9.]+ s")
+  # sparse creases: the shipped cylinder with noise (made by the add_noise example first)
+  if(TARGET add_noise)
+    add_dependencies(test_programs add_noise)
+    add_test(NAME cli.noisy_cylinder
+             COMMAND add_noise ${MESH_DENOISING_DATA_DIR}/cylinder.off ${cli_dir}/cylinder_noisy.off 0.2 19)
+    set_tests_properties(cli.noisy_cylinder PROPERTIES FIXTURES_SETUP noisy_cylinder)
+    add_cli_test(sparse_creases 0 ARGS ${cli_dir}/cylinder_noisy.off ${cli_dir}/cylinder_out.off
+                 OUTPUT ${cli_dir}/cylinder_out.off EXPECT_OUTPUT ON
+                 STDOUT "planar share [0-9.e-]+, crease share [0-9.e-]+ \\(measured\\).*normal_iterations=[0-9]+ \\(automatic: (mostly planar, )?sparse creases\\)")
+    set_tests_properties(cli.sparse_creases PROPERTIES FIXTURES_REQUIRED noisy_cylinder)
+  endif()
   add_cli_test(adaptive_sigma_c 0 ARGS ${noisy} ${cli_dir}/adaptive.off --adaptive-sigma-c OUTPUT ${cli_dir}/adaptive.off
                EXPECT_OUTPUT ON STDOUT "sigma_c=[0-9.e-]+ \\(automatic\\) scaled by the local spacing neighborhood=vertex")
   add_cli_test(keep_fold_overs 0 ARGS ${noisy} ${cli_dir}/kept.off --keep-fold-overs OUTPUT ${cli_dir}/kept.off
@@ -104,7 +115,7 @@ if(TARGET bilateral_denoise)
                STDOUT "guided by patches.*guidance=patch sigma_s=0.28 \\(guided default\\).*neighborhood=radius radius=[0-9.e-]+ \\(automatic\\) normal_iterations=[0-9]+ \\(automatic\\) .*interleave=yes vertex_iterations=5")
   add_cli_test(planar 0 ARGS ${MESH_DENOISING_DATA_DIR}/lblock_noisy.off ${cli_dir}/planar.off
                OUTPUT ${cli_dir}/planar.off EXPECT_OUTPUT ON
-               STDOUT "planar share [0-9.]+, curved share [0-9.e-]+ \\(measured\\).*guidance=patch \\(automatic: piecewise planar\\) sigma_s=0.12 \\(planar default\\).*normal_iterations=60 \\(automatic\\) .*vertex_iterations=20 \\(planar default\\)")
+               STDOUT "planar share [0-9.]+, curved share [0-9.e-]+, crease share [0-9.e-]+ \\(measured\\).*guidance=patch \\(automatic: piecewise planar\\) sigma_s=0.12 \\(planar default\\).*normal_iterations=60 \\(automatic\\) .*vertex_iterations=20 \\(planar default\\)")
   add_cli_test(guided_global 0 ARGS ${noisy} ${cli_dir}/guided_global.off --guidance patch --scheme global --radius 0.01
                OUTPUT ${cli_dir}/guided_global.off EXPECT_OUTPUT ON STDOUT "neighborhood=radius radius=0.01 lambda=0.01 .automatic. interleave=no vertex_iterations=10")
   add_cli_test(interleaved_plain 0 ARGS ${noisy} ${cli_dir}/interleaved.off --interleave --neighborhood edge --normal-iterations 3

@@ -2072,6 +2072,67 @@ TEST_CASE(piecewise_planar_inputs_get_the_planar_defaults)
 // it as piecewise planar, and the guided method at the planar defaults would cut the boss and
 // the hole into facets. The curved share keeps it on the plain filter, closer to the ground
 // truth, at any scale and thread count.
+// Sharp edges few for the resolution: on the shipped cylinder (open, its sides faceted, no edge
+// sharper than 30 degrees), the automatic K is the rule's times sparse_creases_factor, and that
+// comes closer to the ground truth than the rule's K alone; the shipped fandisk, a tenth of whose
+// area lies along its sharp edges, and the plate keep the rule's K.
+TEST_CASE(sparse_creases_get_more_iterations)
+{
+  const Mesh cylinder = load(shipped + "/cylinder.off");
+  for(const double level : {0.2, 0.3})
+  {
+    Mesh noisy = cylinder;
+    MD::add_noise(noisy, MD::Noise::gaussian, level, 19);
+    const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+    const unsigned plain_k =
+      MD::internal::automatic_normal_iterations(noise_of(a), 1.0, a.filter_decay);
+    const unsigned rule_k =
+      a.mostly_planar ? MD::internal::nearest_on_ladder(
+                          plain_k * MD::internal::mostly_planar_factor(a.noise_level))
+                      : plain_k;
+    Mesh automatic = noisy, rule = noisy, parallel = noisy;
+    CHECK(MD::denoise_mesh(automatic));
+    CHECK(MD::denoise_mesh(rule, params::guidance(MD::Guidance::none).sigma_s(a.sigma_s)
+                                   .number_of_iterations(rule_k)));
+    CHECK(MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel));
+    const double e_auto = errors(automatic, cylinder).ev, e_rule = errors(rule, cylinder).ev;
+    std::cout << std::setprecision(4) << "  cylinder at " << level << " mel: planar share "
+              << a.planar_share << ", crease share " << a.crease_share << ", K "
+              << a.number_of_iterations << " (rule " << rule_k << "); E_v/mel: input "
+              << errors(noisy, cylinder).ev << ", defaults " << e_auto << ", rule's K " << e_rule
+              << std::endl;
+    CHECK(a.sparse_creases && a.guidance == MD::Guidance::none);
+    CHECK(a.planar_share >= MD::internal::sparse_creases_from_share &&
+          a.crease_share >= 0 && a.crease_share < MD::internal::crease_share_reference);
+    CHECK(a.number_of_iterations ==
+          MD::internal::nearest_on_ladder(rule_k * MD::internal::sparse_creases_factor(a.crease_share)));
+    CHECK(a.number_of_iterations > rule_k);
+    CHECK(all_finite(automatic) && same_points(automatic, parallel));
+    CHECK(e_auto < e_rule);
+    // invariant to scale; guidance none chooses the same; a sigma_s or K given: no factor
+    Mesh scaled = noisy;
+    for(auto v : vertices(scaled))
+      scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+    const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
+    CHECK(b.sparse_creases && b.number_of_iterations == a.number_of_iterations &&
+          std::abs(b.crease_share - a.crease_share) < 1e-9);
+    const MD::Automatic_parameters n = MD::automatic_parameters(noisy, params::guidance(MD::Guidance::none));
+    CHECK(n.sparse_creases && n.number_of_iterations == a.number_of_iterations);
+    CHECK(!MD::automatic_parameters(noisy, params::sigma_s(0.4)).sparse_creases);
+    CHECK(MD::automatic_parameters(noisy, params::number_of_iterations(3)).number_of_iterations == 3);
+  }
+  for(const char* name : {"/fandisk_noisy.off", "/plate.off"})
+  {
+    Mesh m = load(shipped + name);
+    if(std::string(name) == "/plate.off")
+      MD::add_noise(m, MD::Noise::gaussian, 0.2, 7);
+    const MD::Automatic_parameters a = MD::automatic_parameters(m);
+    std::cout << "  " << name + 1 << ": crease share " << a.crease_share << std::endl;
+    CHECK(a.crease_share >= MD::internal::crease_share_reference && !a.sparse_creases);
+  }
+  return 0;
+}
+
 TEST_CASE(curved_parts_keep_the_plain_filter)
 {
   const Mesh plate = load(shipped + "/plate.off");

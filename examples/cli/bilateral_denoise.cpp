@@ -127,6 +127,10 @@ void print_help(std::ostream& os)
         "                            quickly the filter settles (printed) and w from 1 at\n"
         "                            v = 0.09 to 0 at v = 0.11; mostly planar: that times\n"
         "                            min(2, max(1, 1 + 5 (v - 0.06))), to the nearest value;\n"
+        "                            sparse creases (sigma_s automatic, v at least " << MD::internal::sparse_creases_from_noise << ",\n"
+        "                            planar share at least " << MD::internal::sparse_creases_from_share << ", one width, under " << MD::internal::crease_share_reference << " of\n"
+        "                            the area along edges sharper than 30 degrees: the crease\n"
+        "                            share c, printed): that times min(4, (0.09/c)^2.4);\n"
         "                            guided: nearest to S x max(3, 30 (v/0.28)^2);\n"
         "                            piecewise planar: " << MD::internal::planar_rounds << " x S]\n"
         "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
@@ -640,6 +644,8 @@ int run(Options o)
     report_out << "; planar share " << a.planar_share;
     if(a.curved_share >= 0)
       report_out << ", curved share " << a.curved_share;
+    if(a.crease_share >= 0)
+      report_out << ", crease share " << a.crease_share;
     report_out << " (measured)";
   }
   report_out << "\n"
@@ -657,7 +663,10 @@ int run(Options o)
     report_out << " radius=" << a.neighborhood_radius << (o.radius ? "" : " (automatic)");
   if(local)
     report_out << " normal_iterations=" << a.number_of_iterations
-              << (o.normal_iterations ? "" : (a.mostly_planar ? " (automatic: mostly planar)" : " (automatic)"))
+              << (o.normal_iterations ? ""
+                  : (a.sparse_creases ? (a.mostly_planar ? " (automatic: mostly planar, sparse creases)"
+                                                         : " (automatic: sparse creases)")
+                                      : (a.mostly_planar ? " (automatic: mostly planar)" : " (automatic)")))
               << " recompute_weights=" << (a.recompute_weights ? "yes" : "no");
   else
     report_out << " lambda=" << a.lambda << (o.lambda ? "" : " (automatic)");

@@ -41,6 +41,15 @@ struct Automatic_parameters
   /// across their edges turn evenly around them, as on a cylinder; measured where `planar_share`
   /// is at least 0.78, -1 elsewhere
   double curved_share = -1;
+  /// The share of the area along sharp edges, on the same normals: faces across one of whose
+  /// edges the normal turns by more than 30°; measured where `planar_share` is at least 0.4,
+  /// -1 elsewhere. Under 0.09 (with `sigma_s` automatic, an even spacing and a noise level of
+  /// at least 0.03), the plain
+  /// filter's automatic number of iterations is scaled up (`sparse_creases`)
+  double crease_share = -1;
+  /// whether the plain filter's automatic number of iterations was scaled up for sharp edges
+  /// few for the resolution (`crease_share` under 0.09; `automatic_parameters()`)
+  bool sparse_creases = false;
   /// whether `planar_share` is at least 0.78 and `curved_share` under 0.02: the input is taken as
   /// piecewise planar and denoised with the guided method and the planar defaults
   /// (`automatic_parameters()`)
@@ -81,6 +90,8 @@ inline Automatic_parameters parameters_used(const Settings& s, const Problem& p,
   a.filter_decay = p.decay;
   a.planar_share = p.planar_share;
   a.curved_share = p.curved_share;
+  a.crease_share = p.crease_share;
+  a.sparse_creases = p.sparse_creases;
   a.mostly_planar = p.mostly_planar;
   a.piecewise_planar = p.piecewise_planar;
   a.scheme = s.scheme;
@@ -164,6 +175,12 @@ double estimate_noise_level(const TriangleMesh& tm,
     not impulses), plain filter: `sigma_s` 0.3, and `number_of_iterations` the ladder value
     nearest to the rule's K times \f$ \min(2, \max(1, 1 + 5 (\nu - 0.06))) \f$: a narrower
     range keeps a CAD model's edges and needs more iterations;
+  - an input with sparse creases (where `sigma_s` is automatic too and \f$ \nu \ge 0.03 \f$: a
+    planar share of at least 0.4, evenly spaced faces, and under 9% of the area along sharp
+    edges, `crease_share`
+    \f$ c \f$), plain filter, Scheme I: `number_of_iterations` the ladder value nearest to the
+    K above times \f$ \min(4, (0.09 / c)^{2.4}) \f$: planes and cylinders many faces wide
+    flatten further with more iterations before the few faces along their edges round off;
   - patch guidance, Scheme I: the value of the ladder nearest in ratio to
     \f$ s \max(3, 30 (\nu / 0.28)^2) \f$ rounds; a guidance field: \f$ 30 s \f$ rounds;
     guided Scheme II: \f$ \lambda = 0.01 / s \f$;

@@ -645,6 +645,42 @@ inline double curved_share(const Flat_mesh& m, const std::vector<Vec3>& normals,
   return total > 0 ? curved / total : 0.0;
 }
 
+// The share of the area along sharp edges, measured on the same normals as planar_share: the
+// faces (of `in_region`, all if empty) across one of whose edges the normal turns by more than
+// crease_turn. On a CAD model, about the width of a face on either side of each sharp edge: a
+// tenth of the area on the benchmark's fandisk and block (0.105-0.12 at 0.1-0.3 mean edge lengths
+// of noise, the clean meshes 0.11), a twentieth on remeshed parts whose planes and cylinders are
+// many faces wide (0.036-0.063). It follows the resolution of the mesh against its features, not
+// the noise: the turns at a CAD model's edges are far above the filtered noise. At most
+// `samples` faces are measured, evenly spaced in the order of the faces (spatial: Flat_mesh).
+// Deterministic and invariant to scale.
+constexpr double crease_turn = 0.5235987755982988; // 30 degrees, in radians
+inline double crease_share(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                           const std::vector<double>& areas, const std::vector<char>& in_region,
+                           std::size_t samples = 5000)
+{
+  const std::size_t n = normals.size();
+  const std::size_t stride = sample_stride(n, samples);
+  const double cos_turn = std::cos(crease_turn);
+  double total = 0, crease = 0;
+  for(std::size_t f = 0; f < n; f += stride)
+  {
+    if((!in_region.empty() && !in_region[f]) || !(areas[f] > 0))
+      continue;
+    total += areas[f];
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index g = face_across(m, f, k);
+      if(g != no_face && g != many_faces && dot(normals[g], normals[f]) < cos_turn)
+      {
+        crease += areas[f];
+        break;
+      }
+    }
+  }
+  return total > 0 ? crease / total : 0.0;
+}
+
 } // namespace internal
 } // namespace Mesh_denoising
 } // namespace CGAL

@@ -130,6 +130,33 @@ inline double mostly_planar_factor(double nu)
 {
   return std::min(2.0, std::max(1.0, 1.0 + 5.0 * (nu - 0.06)));
 }
+// The plain filter, Scheme I, where K and sigma_s are automatic and nu < guided_from_noise_level
+// (where the trial measures the shares): on an input
+// with a planar share of at least sparse_creases_from_share whose sharp edges are few for its
+// resolution (crease_share, normal_filter.h, under crease_share_reference) and whose faces are
+// evenly spaced (no adaptive sigma_c), K is the rule's (after mostly_planar_factor) times
+// sparse_creases_factor(crease share), to the nearest ladder value. More iterations flatten the
+// planes and cylinders further and round the edges more; the fewer faces lie along the edges, the
+// later the second outweighs the first. Fitted on the benchmark's cylinder and three parts made
+// with CGAL (corefinement and isotropic remeshing), checked on parts made after the rule was
+// fixed (doc/results.md, "Sparse creases"). The planar share keeps organic models out (at most
+// 0.24 on the benchmark's, 0.30 on the raw scans), and the even spacing keeps out a mesh refined
+// in places, whose fine parts more iterations flatten. Not below a noise level of
+// sparse_creases_from_noise, where there is little noise to flatten (on the shipped cylinder
+// without noise, K 5 instead of 1 would move it 0.010 mean edge lengths from itself instead of
+// 0.004); the benchmark's lowest level is 0.043.
+constexpr double sparse_creases_from_share = 0.4;
+constexpr double sparse_creases_from_noise = 0.03;
+constexpr double crease_share_reference = 0.09;
+constexpr double sparse_creases_exponent = 2.4;
+constexpr double sparse_creases_most = 4.0;
+inline double sparse_creases_factor(double crease_share)
+{
+  if(!(crease_share < crease_share_reference))
+    return 1.0;
+  const double ratio = crease_share_reference / std::max(crease_share, 1e-6);
+  return std::min(sparse_creases_most, std::pow(ratio, sparse_creases_exponent));
+}
 // the tolerance, in radians: 4 degrees and 10 more per mean edge length of noise level
 inline double planar_tolerance(double nu)
 {
@@ -332,8 +359,10 @@ struct Problem
   std::optional<Filter_decay> trial;
   double planar_share = -1; // -1: not measured
   double curved_share = -1; // -1: not measured
+  double crease_share = -1; // -1: not measured
   bool piecewise_planar = false;
   bool mostly_planar = false; // the plain filter with the defaults of a mostly planar input
+  bool sparse_creases = false; // the plain filter's K scaled up for sparse creases
   bool given_areas = false; // face_area_map: the areas stay the caller's when the mesh moves
   Guide_kind guide_kind = Guide_kind::normals;
   std::vector<Vec3> guidance_field; // guidance_normal_map, unit vectors
@@ -493,8 +522,9 @@ with_guidance(const NamedParameters& np, Guidance g)
   return Named_parameters<Guidance, internal_np::guidance_t, NamedParameters>(g, np);
 }
 
-// The shares of `p` on the trial's normals `normals` (planar_share, and where it reaches
-// planar_share_threshold, curved_share, which only decides there).
+// The shares of `p` on the trial's normals `normals` (planar_share; where it reaches
+// planar_share_threshold, curved_share, and where it reaches sparse_creases_from_share,
+// crease_share, which only decide there).
 inline void measure_shares(Problem& p, const std::vector<Vec3>& normals)
 {
   const double tolerance = planar_tolerance(p.noise.level);
@@ -502,6 +532,8 @@ inline void measure_shares(Problem& p, const std::vector<Vec3>& normals)
     planar_share(normals, p.field.areas, p.mesh.in_region, planar_planes, tolerance);
   if(p.planar_share >= planar_share_threshold)
     p.curved_share = curved_share(p.mesh, normals, p.field.areas, p.mesh.in_region, tolerance);
+  if(p.planar_share >= sparse_creases_from_share)
+    p.crease_share = crease_share(p.mesh, normals, p.field.areas, p.mesh.in_region);
 }
 
 // Guidance::automatic (the default) resolved for `tm`: in the local scheme, Guidance::patch if
@@ -552,7 +584,8 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
 // - plain filter, Scheme I: K = the ladder value nearest to s * 34 nu^1.2 tau^(2 min(1, i / 0.06)),
 //   times the filter's decay's factor at nu < 0.11 (automatic_normal_iterations), and on a mostly
 //   planar input (mostly_planar_share, decided here from the trial's planar share) times
-//   mostly_planar_factor(nu), at sigma_s mostly_planar_sigma_s;
+//   mostly_planar_factor(nu), at sigma_s mostly_planar_sigma_s; and where the trial found few
+//   sharp edges for the resolution, times sparse_creases_factor(crease share);
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
 // - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2); on
 //   a piecewise planar input (resolve_guidance), planar_rounds * s;
@@ -598,6 +631,15 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
         s.normal_iterations = nearest_on_ladder(double(s.normal_iterations) *
                                                 mostly_planar_factor(p.noise.level));
       }
+      // sharp edges few for the resolution: more iterations (the crease share is measured only
+      // where the planar share reaches sparse_creases_from_share); like the mostly planar
+      // choice, only where sigma_s is automatic too, so that Guidance::none chooses the same
+      p.sparse_creases = sigma_automatic && p.crease_share >= 0 && p.field.spacing.empty() &&
+                         p.noise.level >= sparse_creases_from_noise &&
+                         sparse_creases_factor(p.crease_share) > 1.0;
+      if(p.sparse_creases)
+        s.normal_iterations = nearest_on_ladder(double(s.normal_iterations) *
+                                                sparse_creases_factor(p.crease_share));
       if(s.recompute_weights && !s.interleave && !p.mostly_planar)
       {
         p.filtered = d.normals_after(s.normal_iterations, exec);
