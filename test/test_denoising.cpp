@@ -86,6 +86,15 @@ struct Errors
   double ev, angle;
 };
 
+// `m` with every point scaled by `factor` about the origin (for the scale-invariance checks).
+Mesh scaled_about_origin(const Mesh& m, double factor)
+{
+  Mesh s = m;
+  for(auto v : vertices(s))
+    s.point(v) = CGAL::ORIGIN + factor * (m.point(v) - CGAL::ORIGIN);
+  return s;
+}
+
 Errors errors(const Mesh& m, const Mesh& truth)
 {
   return {MD::vertex_error<Kernel>(m, truth) / MD::mean_edge_length(truth),
@@ -1590,9 +1599,7 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
   std::cout << "  noise level: clean " << clean_level << ", noisy " << level << "\n";
   CHECK(clean_level >= 0 && clean_level < 0.03);
   CHECK(level > 0.1 && level < 0.4); // 0.3 mel of Gaussian noise in random directions
-  Mesh scaled = noisy;
-  for(auto v : vertices(scaled))
-    scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+  const Mesh scaled = scaled_about_origin(noisy, 1000.0);
   CHECK(std::abs(MD::estimate_noise_level(scaled) / level - 1) < 1e-9);
   CHECK(MD::estimate_noise_level<CGAL::Parallel_if_available_tag>(noisy) == level);
   {
@@ -1718,9 +1725,7 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
     const auto plain = params::guidance(MD::Guidance::none);
     Mesh low = truth;
     MD::add_noise(low, MD::Noise::gaussian, 0.1, 17);
-    Mesh low_scaled = low;
-    for(auto v : vertices(low_scaled))
-      low_scaled.point(v) = CGAL::ORIGIN + 1000.0 * (low.point(v) - CGAL::ORIGIN);
+    const Mesh low_scaled = scaled_about_origin(low, 1000.0);
     const MD::Automatic_parameters a = MD::automatic_parameters(low, plain);
     const MD::Automatic_parameters b = MD::automatic_parameters(low_scaled, plain);
     const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(low, plain);
@@ -1892,9 +1897,7 @@ TEST_CASE(mostly_planar_inputs_get_a_narrower_range)
   CHECK(a.number_of_iterations ==
         MD::internal::nearest_on_ladder(plain_k * MD::internal::mostly_planar_factor(a.noise_level)));
   CHECK(a.number_of_iterations > plain_k);
-  Mesh scaled = noisy;
-  for(auto v : vertices(scaled))
-    scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+  const Mesh scaled = scaled_about_origin(noisy, 1000.0);
   const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
   const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(noisy);
   CHECK(b.mostly_planar && b.number_of_iterations == a.number_of_iterations && b.sigma_s == a.sigma_s);
@@ -2031,9 +2034,7 @@ TEST_CASE(piecewise_planar_inputs_get_the_planar_defaults)
   CHECK(a.filter_decay > 0);
   CHECK(MD::automatic_parameters(noisy, params::strength(0.5)).number_of_iterations == 30);
   // scale and threads
-  Mesh scaled = noisy;
-  for(auto v : vertices(scaled))
-    scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+  const Mesh scaled = scaled_about_origin(noisy, 1000.0);
   const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
   const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(noisy);
   CHECK(b.piecewise_planar && std::abs(b.planar_share - a.planar_share) < 1e-9);
@@ -2090,10 +2091,13 @@ TEST_CASE(sparse_creases_get_more_iterations)
       a.mostly_planar ? MD::internal::nearest_on_ladder(
                           plain_k * MD::internal::mostly_planar_factor(a.noise_level))
                       : plain_k;
-    Mesh automatic = noisy, rule = noisy, parallel = noisy;
+    Mesh automatic = noisy, rule = noisy, parallel = noisy, by_hand = noisy;
     CHECK(MD::denoise_mesh(automatic));
     CHECK(MD::denoise_mesh(rule, params::guidance(MD::Guidance::none).sigma_s(a.sigma_s)
                                    .number_of_iterations(rule_k)));
+    CHECK(MD::denoise_mesh(by_hand, params::guidance(MD::Guidance::none).sigma_s(a.sigma_s)
+                                      .number_of_iterations(a.number_of_iterations)));
+    CHECK(same_points(automatic, by_hand));
     CHECK(MD::denoise_mesh<CGAL::Parallel_if_available_tag>(parallel));
     const double e_auto = errors(automatic, cylinder).ev, e_rule = errors(rule, cylinder).ev;
     std::cout << std::setprecision(4) << "  cylinder at " << level << " mel: planar share "
@@ -2110,9 +2114,7 @@ TEST_CASE(sparse_creases_get_more_iterations)
     CHECK(all_finite(automatic) && same_points(automatic, parallel));
     CHECK(e_auto < e_rule);
     // invariant to scale; guidance none chooses the same; a sigma_s or K given: no factor
-    Mesh scaled = noisy;
-    for(auto v : vertices(scaled))
-      scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+    const Mesh scaled = scaled_about_origin(noisy, 1000.0);
     const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
     CHECK(b.sparse_creases && b.number_of_iterations == a.number_of_iterations &&
           std::abs(b.crease_share - a.crease_share) < 1e-9);
@@ -2141,9 +2143,7 @@ TEST_CASE(curved_parts_keep_the_plain_filter)
     Mesh noisy = plate;
     MD::add_noise(noisy, MD::Noise::gaussian, level, 7);
     const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
-    Mesh scaled = noisy;
-    for(auto v : vertices(scaled))
-      scaled.point(v) = CGAL::ORIGIN + 1000.0 * (noisy.point(v) - CGAL::ORIGIN);
+    const Mesh scaled = scaled_about_origin(noisy, 1000.0);
     const MD::Automatic_parameters b = MD::automatic_parameters(scaled);
     const MD::Automatic_parameters c = MD::automatic_parameters<CGAL::Parallel_if_available_tag>(noisy);
     Mesh automatic = noisy, planar = noisy;

@@ -44,8 +44,8 @@ struct Automatic_parameters
   /// The share of the area along sharp edges, on the same normals: faces across one of whose
   /// edges the normal turns by more than 30°; measured where `planar_share` is at least 0.4,
   /// -1 elsewhere. Under 0.09 (with `sigma_s` automatic, an even spacing and a noise level of
-  /// at least 0.03), the plain
-  /// filter's automatic number of iterations is scaled up (`sparse_creases`)
+  /// at least 0.03), the plain filter's automatic number of iterations is scaled up
+  /// (`sparse_creases`)
   double crease_share = -1;
   /// whether the plain filter's automatic number of iterations was scaled up for sharp edges
   /// few for the resolution (`crease_share` under 0.09; `automatic_parameters()`)
@@ -177,8 +177,7 @@ double estimate_noise_level(const TriangleMesh& tm,
     range keeps a CAD model's edges and needs more iterations;
   - an input with sparse creases (where `sigma_s` is automatic too and \f$ \nu \ge 0.03 \f$: a
     planar share of at least 0.4, evenly spaced faces, and under 9% of the area along sharp
-    edges, `crease_share`
-    \f$ c \f$), plain filter, Scheme I: `number_of_iterations` the ladder value nearest to the
+    edges, `crease_share` \f$ c \f$), plain filter, Scheme I: `number_of_iterations` the ladder value nearest to the
     K above times \f$ \min(4, (0.09 / c)^{2.4}) \f$: planes and cylinders many faces wide
     flatten further with more iterations before the few faces along their edges round off;
   - patch guidance, Scheme I: the value of the ladder nearest in ratio to

@@ -648,9 +648,9 @@ inline double curved_share(const Flat_mesh& m, const std::vector<Vec3>& normals,
 // The share of the area along sharp edges, measured on the same normals as planar_share: the
 // faces (of `in_region`, all if empty) across one of whose edges the normal turns by more than
 // crease_turn. On a CAD model, about the width of a face on either side of each sharp edge: a
-// tenth of the area on the benchmark's fandisk and block (0.105-0.12 at 0.1-0.3 mean edge lengths
-// of noise, the clean meshes 0.11), a twentieth on remeshed parts whose planes and cylinders are
-// many faces wide (0.036-0.063). It follows the resolution of the mesh against its features, not
+// tenth of the area on the benchmark's fandisk and block (0.104-0.124 at 0.1-0.3 mean edge
+// lengths of noise, the clean meshes 0.11), a twentieth on remeshed parts whose planes and
+// cylinders are many faces wide (0.035-0.066). It follows the resolution of the mesh against its features, not
 // the noise: the turns at a CAD model's edges are far above the filtered noise. At most
 // `samples` faces are measured, evenly spaced in the order of the faces (spatial: Flat_mesh).
 // Deterministic and invariant to scale.
