@@ -2075,8 +2075,9 @@ TEST_CASE(piecewise_planar_inputs_get_the_planar_defaults)
 // truth, at any scale and thread count.
 // Sharp edges few for the resolution: on the shipped cylinder (open, its sides faceted, no edge
 // sharper than 30 degrees), the automatic K is the rule's times sparse_creases_factor, and that
-// comes closer to the ground truth than the rule's K alone; the shipped fandisk, a tenth of whose
-// area lies along its sharp edges, and the plate keep the rule's K.
+// comes closer to the ground truth than the rule's K alone; on the shipped bored block, whose
+// sharp edges are few but some, 20 vertex iterations come closer than 10; the shipped fandisk, a
+// tenth of whose area lies along its sharp edges, and the plate keep the rule's K.
 TEST_CASE(sparse_creases_get_more_iterations)
 {
   const Mesh cylinder = load(shipped + "/cylinder.off");
@@ -2111,6 +2112,9 @@ TEST_CASE(sparse_creases_get_more_iterations)
     CHECK(a.number_of_iterations ==
           MD::internal::nearest_on_ladder(rule_k * MD::internal::sparse_creases_factor(a.crease_share)));
     CHECK(a.number_of_iterations > rule_k);
+    // no sharp edge at all: the vertex iterations stay the default
+    CHECK(a.crease_share < MD::internal::sparse_creases_vertex_from &&
+          a.number_of_vertex_iterations == MD::internal::default_vertex_iterations);
     CHECK(all_finite(automatic) && same_points(automatic, parallel));
     CHECK(e_auto < e_rule);
     // invariant to scale; guidance none chooses the same; a sigma_s or K given: no factor
@@ -2122,6 +2126,31 @@ TEST_CASE(sparse_creases_get_more_iterations)
     CHECK(n.sparse_creases && n.number_of_iterations == a.number_of_iterations);
     CHECK(!MD::automatic_parameters(noisy, params::sigma_s(0.4)).sparse_creases);
     CHECK(MD::automatic_parameters(noisy, params::number_of_iterations(3)).number_of_iterations == 3);
+  }
+  // a part with some sharp edges, few for its resolution: 20 vertex iterations as well
+  const Mesh block = load(shipped + "/bored_block.off");
+  for(const double level : {0.1, 0.3})
+  {
+    Mesh noisy = block;
+    MD::add_noise(noisy, MD::Noise::gaussian, level, 23);
+    const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+    Mesh automatic = noisy, ten = noisy, by_hand = noisy;
+    CHECK(MD::denoise_mesh(automatic));
+    CHECK(MD::denoise_mesh(ten, params::number_of_vertex_iterations(10)));
+    CHECK(MD::denoise_mesh(by_hand, params::guidance(MD::Guidance::none).sigma_s(a.sigma_s)
+                                      .number_of_iterations(a.number_of_iterations)
+                                      .number_of_vertex_iterations(a.number_of_vertex_iterations)));
+    const double e_auto = errors(automatic, block).ev, e_ten = errors(ten, block).ev;
+    std::cout << std::setprecision(4) << "  bored block at " << level << " mel: crease share "
+              << a.crease_share << ", K " << a.number_of_iterations << ", T "
+              << a.number_of_vertex_iterations << "; E_v/mel: input " << errors(noisy, block).ev
+              << ", defaults " << e_auto << ", with T 10 " << e_ten << std::endl;
+    CHECK(a.sparse_creases && a.crease_share >= MD::internal::sparse_creases_vertex_from);
+    CHECK(a.number_of_vertex_iterations == MD::internal::sparse_creases_vertex_iterations);
+    CHECK(MD::automatic_parameters(noisy, params::number_of_vertex_iterations(10))
+            .number_of_vertex_iterations == 10);
+    CHECK(all_finite(automatic) && same_points(automatic, by_hand));
+    CHECK(e_auto < e_ten);
   }
   for(const char* name : {"/fandisk_noisy.off", "/plate.off"})
   {

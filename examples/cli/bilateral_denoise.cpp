@@ -135,7 +135,8 @@ void print_help(std::ostream& os)
         "                            piecewise planar: " << MD::internal::planar_rounds << " x S]\n"
         "  --vertex-iterations T     vertex update iterations (per round, interleaved)\n"
         "                            [" << MD::internal::default_vertex_iterations << "; guided, local scheme "
-     << MD::internal::guided_vertex_iterations << "; piecewise planar " << MD::internal::planar_vertex_iterations << "]\n"
+     << MD::internal::guided_vertex_iterations << "; piecewise planar " << MD::internal::planar_vertex_iterations << "; sparse creases,\n"
+        "                            crease share at least " << MD::internal::sparse_creases_vertex_from << ": " << MD::internal::sparse_creases_vertex_iterations << "]\n"
         "  --lambda L                data weight of the global scheme, in (0, 1]\n"
         "                            [automatic: 0.0003 / (S x v^2) within [0.0003, 0.1];\n"
         "                            guided " << MD::internal::default_lambda << " / S]\n"
@@ -673,6 +674,10 @@ int run(Options o)
   report_out << " interleave=" << (a.interleave_vertex_updates ? "yes" : "no")
             << " vertex_iterations=" << a.number_of_vertex_iterations
             << (a.piecewise_planar && !o.vertex_iterations ? " (planar default)" : "")
+            << (a.sparse_creases && !o.vertex_iterations &&
+                    a.crease_share >= MD::internal::sparse_creases_vertex_from
+                  ? " (automatic: sparse creases)"
+                  : "")
             << " repair_fold_overs=" << (a.repair_fold_overs ? "yes" : "no");
   if(o.strength != 1)
     report_out << " strength=" << o.strength;

@@ -180,6 +180,7 @@ double estimate_noise_level(const TriangleMesh& tm,
     edges, `crease_share` \f$ c \f$), plain filter, Scheme I: `number_of_iterations` the ladder value nearest to the
     K above times \f$ \min(4, (0.09 / c)^{2.4}) \f$: planes and cylinders many faces wide
     flatten further with more iterations before the few faces along their edges round off;
+    and from \f$ c \ge 0.02 \f$ on, `number_of_vertex_iterations` 20;
   - patch guidance, Scheme I: the value of the ladder nearest in ratio to
     \f$ s \max(3, 30 (\nu / 0.28)^2) \f$ rounds; a guidance field: \f$ 30 s \f$ rounds;
     guided Scheme II: \f$ \lambda = 0.01 / s \f$;

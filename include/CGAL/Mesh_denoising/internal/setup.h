@@ -145,8 +145,14 @@ inline double mostly_planar_factor(double nu)
 // sparse_creases_from_noise, where there is little noise to flatten (on the shipped cylinder
 // without noise, K 5 instead of 1 would move it 0.010 mean edge lengths from itself instead of
 // 0.004); the benchmark's lowest level is 0.043.
+// Where the creases are sparse but there are some (a crease share of at least
+// sparse_creases_vertex_from), the vertex update runs sparse_creases_vertex_iterations iterations
+// where the caller gave none: on the three parts the rule was fitted on, 8-18% lower E_v than 10
+// at the rule's K; on the benchmark's cylinder, whose crease share is 0-0.012, 20 cost 4-13%.
 constexpr double sparse_creases_from_share = 0.4;
 constexpr double sparse_creases_from_noise = 0.03;
+constexpr double sparse_creases_vertex_from = 0.02;
+constexpr unsigned sparse_creases_vertex_iterations = 20;
 constexpr double crease_share_reference = 0.09;
 constexpr double sparse_creases_exponent = 2.4;
 constexpr double sparse_creases_most = 4.0;
@@ -181,7 +187,7 @@ struct Settings
   bool interleave = false;
   bool repair_fold_overs = default_repair_fold_overs;
   // what the caller left to the defaults that depend on the mesh (resolve_automatic)
-  bool iterations_given = false, lambda_given = false;
+  bool iterations_given = false, lambda_given = false, vertex_iterations_given = false;
   bool planar = false; // the guided method with the defaults of a piecewise planar input
   double strength = 1; // scales the automatic amount of smoothing
   double maximum_displacement = HUGE_VAL; // from the input positions, in mesh units
@@ -283,6 +289,7 @@ Settings read_settings(const NamedParameters& np, bool planar = false)
   s.normal_iterations =
     checked_count(iterations.value_or(guided ? guided_normal_iterations : default_normal_iterations),
                   "number_of_iterations");
+  s.vertex_iterations_given = vertex_iterations.has_value();
   s.vertex_iterations = checked_count(
     vertex_iterations.value_or(guided && s.scheme == Scheme::local
                                  ? (planar ? planar_vertex_iterations : guided_vertex_iterations)
@@ -585,7 +592,8 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
 //   times the filter's decay's factor at nu < 0.11 (automatic_normal_iterations), and on a mostly
 //   planar input (mostly_planar_share, decided here from the trial's planar share) times
 //   mostly_planar_factor(nu), at sigma_s mostly_planar_sigma_s; and where the trial found few
-//   sharp edges for the resolution, times sparse_creases_factor(crease share);
+//   sharp edges for the resolution, times sparse_creases_factor(crease share), with
+//   sparse_creases_vertex_iterations vertex iterations from sparse_creases_vertex_from on;
 // - plain filter, Scheme II: lambda = 0.0003 / (s nu^2), within [0.0003, 0.1];
 // - patch guidance, Scheme I: K = the ladder value nearest to s * max(3, 30 (nu / 0.28)^2); on
 //   a piecewise planar input (resolve_guidance), planar_rounds * s;
@@ -638,8 +646,12 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
                          p.noise.level >= sparse_creases_from_noise &&
                          sparse_creases_factor(p.crease_share) > 1.0;
       if(p.sparse_creases)
+      {
         s.normal_iterations = nearest_on_ladder(double(s.normal_iterations) *
                                                 sparse_creases_factor(p.crease_share));
+        if(!s.vertex_iterations_given && p.crease_share >= sparse_creases_vertex_from)
+          s.vertex_iterations = sparse_creases_vertex_iterations;
+      }
       if(s.recompute_weights && !s.interleave && !p.mostly_planar)
       {
         p.filtered = d.normals_after(s.normal_iterations, exec);
