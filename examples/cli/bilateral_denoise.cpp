@@ -675,7 +675,7 @@ int run(Options o)
             << " vertex_iterations=" << a.number_of_vertex_iterations
             << (a.piecewise_planar && !o.vertex_iterations ? " (planar default)" : "")
             << (a.sparse_creases && !o.vertex_iterations &&
-                    a.crease_share >= MD::internal::sparse_creases_vertex_from
+                    MD::internal::sparse_creases_take_vertex_iterations(a.crease_share)
                   ? " (automatic: sparse creases)"
                   : "")
             << " repair_fold_overs=" << (a.repair_fold_overs ? "yes" : "no");

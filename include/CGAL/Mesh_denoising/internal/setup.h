@@ -163,6 +163,12 @@ inline double sparse_creases_factor(double crease_share)
   const double ratio = crease_share_reference / std::max(crease_share, 1e-6);
   return std::min(sparse_creases_most, std::pow(ratio, sparse_creases_exponent));
 }
+// whether an input with sparse creases (sparse_creases_factor > 1) of this crease share also
+// takes sparse_creases_vertex_iterations, where the caller gave no vertex iterations
+inline bool sparse_creases_take_vertex_iterations(double crease_share)
+{
+  return crease_share >= sparse_creases_vertex_from;
+}
 // the tolerance, in radians: 4 degrees and 10 more per mean edge length of noise level
 inline double planar_tolerance(double nu)
 {
@@ -642,14 +648,16 @@ inline void resolve_automatic(Problem& p, Settings& s, const Execution& exec)
       // sharp edges few for the resolution: more iterations (the crease share is measured only
       // where the planar share reaches sparse_creases_from_share); like the mostly planar
       // choice, only where sigma_s is automatic too, so that Guidance::none chooses the same
-      p.sparse_creases = sigma_automatic && p.crease_share >= 0 && p.field.spacing.empty() &&
-                         p.noise.level >= sparse_creases_from_noise &&
-                         sparse_creases_factor(p.crease_share) > 1.0;
+      const double creases =
+        sigma_automatic && p.crease_share >= 0 && p.field.spacing.empty() &&
+            p.noise.level >= sparse_creases_from_noise
+          ? sparse_creases_factor(p.crease_share)
+          : 1.0;
+      p.sparse_creases = creases > 1.0;
       if(p.sparse_creases)
       {
-        s.normal_iterations = nearest_on_ladder(double(s.normal_iterations) *
-                                                sparse_creases_factor(p.crease_share));
-        if(!s.vertex_iterations_given && p.crease_share >= sparse_creases_vertex_from)
+        s.normal_iterations = nearest_on_ladder(double(s.normal_iterations) * creases);
+        if(!s.vertex_iterations_given && sparse_creases_take_vertex_iterations(p.crease_share))
           s.vertex_iterations = sparse_creases_vertex_iterations;
       }
       if(s.recompute_weights && !s.interleave && !p.mostly_planar)
