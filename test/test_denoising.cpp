@@ -1195,29 +1195,114 @@ TEST_CASE(maximum_displacement_holds)
   return 0;
 }
 
-// A raw range scan, whose triangulation bridges gaps with slivers of about 20 mean edge lengths:
-// the repair's tangential step, cut where it would fold a face, adds few folds. Measured: 23
-// folded faces in the input, 56 in the output with the repair, 36 without it; 191 with the
-// repair before the cut.
+namespace {
+
+// A flat grid of unit squares whose rows g0 + 1 .. g1 - 1 are missing, the gap bridged by one
+// row of slivers from row g0 to row g1, as a scanner's triangulation bridges holes; every vertex
+// off the border jittered in the plane. `gap` receives the vertices of rows g0 and g1.
+Mesh bridged_grid(int n, int g0, int g1, std::vector<Mesh::Vertex_index>& gap)
+{
+  Mesh m;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  std::vector<std::vector<Mesh::Vertex_index>> v(n + 1, std::vector<Mesh::Vertex_index>(n + 1));
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+      if(j <= g0 || j >= g1)
+      {
+        const bool border = i == 0 || i == n || j == 0 || j == n;
+        const double dx = border ? 0 : jitter(random), dy = border ? 0 : jitter(random);
+        v[j][i] = m.add_vertex(Point(i + dx, j + dy, 0));
+        if(j == g0 || j == g1)
+          gap.push_back(v[j][i]);
+      }
+  auto quad = [&](int i, int j, int j1) {
+    m.add_face(v[j][i], v[j][i + 1], v[j1][i + 1]);
+    m.add_face(v[j][i], v[j1][i + 1], v[j1][i]);
+  };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+      if(j < g0 || j >= g1)
+        quad(i, j, j + 1);
+  for(int i = 0; i < n; ++i)
+    quad(i, g0, g1);
+  return m;
+}
+
+} // namespace
+
+// The vertices of faces that bridge a gap (an edge over 3 times the root mean square edge, and 8
+// times as long as the face is high over it) take the repair's tangential step only to unfold a face:
+// on a jittered plane with targets along its normal, the tangential term moves the other
+// vertices in the plane and leaves those of the slivers where they are; pushed through its ring,
+// one of them is unfolded.
+TEST_CASE(gap_bridging_faces_keep_their_vertices)
+{
+  std::vector<Mesh::Vertex_index> gap;
+  const Mesh grid = bridged_grid(24, 10, 22, gap); // slivers 1 wide and 12 long
+  auto up = [](const Mesh& m) {
+    return m.property_map<Mesh::Face_index, Vector>("f:up").first;
+  };
+  Mesh repaired = grid;
+  repaired.add_property_map<Mesh::Face_index, Vector>("f:up", Vector(0, 0, 1));
+  CHECK(MD::update_vertex_positions(repaired, up(repaired)));
+  std::size_t gap_moved = 0, others_moved = 0;
+  double off_plane = 0;
+  for(auto v : vertices(grid))
+  {
+    const bool moved = repaired.point(v) != grid.point(v);
+    const bool on_gap = std::find(gap.begin(), gap.end(), v) != gap.end();
+    (on_gap ? gap_moved : others_moved) += moved ? 1 : 0;
+    off_plane = std::max(off_plane, std::abs(repaired.point(v).z()));
+  }
+  std::cout << "  bridged grid: " << gap_moved << " of " << gap.size()
+            << " gap vertices moved, " << others_moved << " of " << num_vertices(grid) - gap.size()
+            << " others" << std::endl;
+  CHECK(gap_moved == 0);
+  CHECK(others_moved > num_vertices(grid) / 2);
+  CHECK(off_plane == 0);
+
+  // a gap vertex pushed past its neighbour along the row folds its faces, and is unfolded
+  Mesh pushed = grid;
+  const Mesh::Vertex_index p = gap[5], q = gap[6]; // on row 10, columns 5 and 6
+  pushed.point(p) = Point(pushed.point(q).x() + 0.5, pushed.point(p).y(), 0);
+  const std::size_t folded = MD::count_folded_faces(pushed);
+  CHECK(folded > 0);
+  pushed.add_property_map<Mesh::Face_index, Vector>("f:up", Vector(0, 0, 1));
+  CHECK(MD::update_vertex_positions(pushed, up(pushed)));
+  std::cout << "  a gap vertex pushed through its ring: " << folded << " folded faces, "
+            << MD::count_folded_faces(pushed) << " after the update" << std::endl;
+  CHECK(MD::count_folded_faces(pushed) == 0);
+  return 0;
+}
+
+// Raw range scans, whose triangulations bridge gaps with slivers of up to 35 mean edge lengths:
+// the repair's tangential step, cut where it would fold a face and not taken at the slivers'
+// vertices but to unfold (gap_bridging_faces_keep_their_vertices), adds no folds to speak of.
+// Measured on bunny-scan-bun000: 23 folded faces in the input, 32 in the output with the repair
+// and 31 without it (60 with the repair before the slivers' vertices were held, 191 before the
+// cut); on rabbit, 0 in the input and 0 either way (3 before).
 TEST_CASE(scanner_mesh_gains_few_folds)
 {
-  const std::string scan = shared + "/raw/bunny-scan-bun000.obj";
-  if(!std::filesystem::exists(scan))
+  for(const std::string name : {"bunny-scan-bun000.obj", "rabbit.obj"})
   {
-    std::cout << "  skipped: " << scan << " is not there" << std::endl;
-    return test::skipped;
+    const std::string scan = shared + "/raw/" + name;
+    if(!std::filesystem::exists(scan))
+    {
+      std::cout << "  skipped: " << scan << " is not there" << std::endl;
+      return test::skipped;
+    }
+    const Mesh input = load(scan);
+    Mesh with = input, without = input;
+    CHECK(MD::denoise_mesh(with));
+    CHECK(MD::denoise_mesh(without, params::repair_fold_overs(false)));
+    const std::size_t folded = MD::count_folded_faces(input), a = MD::count_folded_faces(with),
+                      b = MD::count_folded_faces(without);
+    std::cout << "  " << name << ": folded " << folded << " -> " << a << " (" << b
+              << " without the repair)" << std::endl;
+    CHECK(a <= b + 3);
+    CHECK(all_finite(with));
   }
-  const Mesh input = load(scan);
-  Mesh with = input, without = input;
-  CHECK(MD::denoise_mesh(with, params::guidance(MD::Guidance::none)));
-  CHECK(MD::denoise_mesh(without, params::guidance(MD::Guidance::none).repair_fold_overs(false)));
-  const std::size_t folded = MD::count_folded_faces(input), a = MD::count_folded_faces(with),
-                    b = MD::count_folded_faces(without);
-  std::cout << "  bunny-scan: folded " << folded << " -> " << a << " (" << b
-            << " without the repair)" << std::endl;
-  CHECK(a <= 3 * folded);
-  CHECK(a <= 2 * b);
-  CHECK(all_finite(with));
   return 0;
 }
 

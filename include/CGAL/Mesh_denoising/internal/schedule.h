@@ -52,6 +52,9 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
     if(p.mesh.in_region.empty())
       std::vector<Vec3>().swap(field.normals);
   }
+  // the faces that bridge a gap (gap_vertices), found once on the input for every round
+  const std::vector<char> gaps =
+    s.repair_fold_overs ? gap_vertices(p.mesh, p.mesh.points) : std::vector<char>();
   const double normal_share = local ? 0.5 : 0.0, round_share = progress.scale / double(rounds);
   for(unsigned r = 0; r < rounds; ++r)
   {
@@ -109,6 +112,7 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
                                    round_share * (1.0 - normal_share), end};
     Vertex_update update = s.vertex_update(&p.mesh.points);
     update.sweep_folds = r + 1 == rounds; // the fold sweep after the last round only
+    update.gaps = &gaps;
     if(!update_vertices(p.mesh, normals, update, x, vertex_progress, exec, &origin))
       return false;
   }

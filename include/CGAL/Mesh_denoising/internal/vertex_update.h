@@ -69,7 +69,62 @@ struct Vertex_update
   const std::vector<Vec3>* input = nullptr;
   Crease_motion creases = Crease_motion::fit; // how the vertices of constrained edges move
   bool sweep_folds = true; // with repair_fold_overs: end with the fold sweep (sweep_folds)
+  // with repair_fold_overs: per vertex, 1 on a face that bridges a gap (gap_vertices), or empty
+  // for none; nullptr: found by the call, at `input` (or at x where no input is given)
+  const std::vector<char>* gaps = nullptr;
+  bool gap_rule = true; // false: every vertex takes the tangential step (the fold sweep's)
 };
+
+// A face that bridges a gap, as a scanner's triangulation lays them across holes in its range
+// image: an edge longer than gap_edge_length times the root mean square of the mesh's edges
+// (each counted once per face it borders), and gap_elongation times as long as the face is high
+// over it. Its centroid lies far along the gap, so the tangential term's umbrella step (below)
+// drags its vertices towards it, and the normal term then folds the small faces around them.
+// Its vertices take the tangential step only where a face around them is folded against its
+// target. Measured on the raw scans (doc/results.md, "Fold-overs"): bunny-scan-bun000 came out
+// with 60 folded faces with the repair and 31 without it, and now 32 with it; rabbit 3 and
+// now 0, as without the repair. Noise does not make such faces: on the benchmark's 72 cases the
+// rule changes the output of two models only, by at most 0.14% of E_v.
+constexpr double gap_edge_length = 3.0;
+constexpr double gap_elongation = 8.0;
+
+// Per vertex of m, 1 where it is a vertex of a face that bridges a gap at the positions x (see
+// gap_edge_length); empty where there is none.
+inline std::vector<char> gap_vertices(const Flat_mesh& m, const std::vector<Vec3>& x)
+{
+  std::vector<char> gap;
+  const std::size_t nf = m.number_of_faces();
+  if(nf == 0)
+    return gap;
+  // the longest squared edge of each face, and the mean square of the edges
+  std::vector<float> longest(nf);
+  double total = 0;
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const auto& t = m.faces[f];
+    const double a = squared_length(x[t[1]] - x[t[0]]), b = squared_length(x[t[2]] - x[t[1]]),
+                 c = squared_length(x[t[0]] - x[t[2]]);
+    total += a + b + c;
+    longest[f] = float(std::max(a, std::max(b, c)));
+  }
+  const double long2 = gap_edge_length * gap_edge_length * total / (3.0 * double(nf));
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    if(!(double(longest[f]) > long2))
+      continue;
+    const auto& t = m.faces[f];
+    const Vec3 a = x[t[1]] - x[t[0]], b = x[t[2]] - x[t[1]], c = x[t[0]] - x[t[2]];
+    const double l2 = std::max(squared_length(a), std::max(squared_length(b), squared_length(c)));
+    // the longest edge over the height on it: l^2 / |2A|
+    if(l2 > long2 && l2 > gap_elongation * std::sqrt(squared_length(cross(a, c))))
+    {
+      if(gap.empty())
+        gap.assign(m.number_of_vertices(), 0);
+      gap[t[0]] = gap[t[1]] = gap[t[2]] = 1;
+    }
+  }
+  return gap;
+}
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
 inline void keep_within(Vec3& x, const Vec3& from, double bound)
@@ -201,6 +256,16 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
   return t;
 }
 
+// Whether a face around v is folded against its target normal at the start of the iteration
+// (its heights in `records` are infinite then).
+inline bool folded_around(const Flat_mesh& m, const std::vector<Tangential_face>& records, Index v)
+{
+  for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
+    if(records[m.vertex_faces.items[k]].height[0] == HUGE_VALF)
+      return true;
+  return false;
+}
+
 // Asks for the cache line at p ahead of its use: the iterations gather their faces' records
 // through vertex_faces, an indirection the hardware does not foresee.
 inline void prefetch(const void* p)
@@ -258,6 +323,11 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
   const std::vector<Vec3>& input = u.input ? *u.input : start;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
+  // the vertices of faces that bridge a gap, which take the tangential step only to unfold
+  std::vector<char> own_gaps;
+  if(tangential && u.gap_rule && !u.gaps)
+    own_gaps = gap_vertices(m, u.input ? *u.input : x);
+  const std::vector<char>& gaps = u.gaps && u.gap_rule ? *u.gaps : own_gaps;
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
   std::vector<std::array<double, 7>> frame;
   std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
@@ -410,6 +480,11 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             d = normal_step(v, s);
             if(slide)
               d = along_crease(v, d);
+            if(!gaps.empty() && gaps[v] && !folded_around(m, tf, Index(v)))
+            {
+              step[v] = u.prevent_inversions ? d : moved(v, d);
+              continue;
+            }
             const std::array<double, 6>& q = free[v];
             const Vec3 l = frame[v][6] * sc - (x[v] - o); // to the mean of the centroids
             Vec3 dt = tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
@@ -682,6 +757,7 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
     }
     Vertex_update v = u;
     v.iterations = sweep_iterations;
+    v.gap_rule = false; // the sweep moves the folds' neighbourhoods only, to unfold them
     if(u.input)
     {
       input.resize(n.vertex.size());
