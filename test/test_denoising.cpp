@@ -1232,10 +1232,10 @@ Mesh bridged_grid(int n, int g0, int g1, std::vector<Mesh::Vertex_index>& gap)
 } // namespace
 
 // The vertices of faces that bridge a gap (an edge over 3 times the root mean square edge, and 8
-// times as long as the face is high over it) take the repair's tangential step only to unfold a face:
-// on a jittered plane with targets along its normal, the tangential term moves the other
-// vertices in the plane and leaves those of the slivers where they are; pushed through its ring,
-// one of them is unfolded.
+// times as long as the face is high over it) take the repair's tangential step only to unfold a
+// face, towards the centroids of their other faces: on a jittered plane with targets along its
+// normal, the tangential term moves the other vertices in the plane and leaves those of the
+// slivers where they are; pushed through its ring, one of them is unfolded.
 TEST_CASE(gap_bridging_faces_keep_their_vertices)
 {
   std::vector<Mesh::Vertex_index> gap;
@@ -1279,7 +1279,7 @@ TEST_CASE(gap_bridging_faces_keep_their_vertices)
 // Raw range scans, whose triangulations bridge gaps with slivers of up to 35 mean edge lengths:
 // the repair's tangential step, cut where it would fold a face and not taken at the slivers'
 // vertices but to unfold (gap_bridging_faces_keep_their_vertices), adds no folds to speak of.
-// Measured on bunny-scan-bun000: 23 folded faces in the input, 32 in the output with the repair
+// Measured on bunny-scan-bun000: 23 folded faces in the input, 11 in the output with the repair
 // and 31 without it (60 with the repair before the slivers' vertices were held, 191 before the
 // cut); on rabbit, 0 in the input and 0 either way (3 before).
 TEST_CASE(scanner_mesh_gains_few_folds)
@@ -1300,7 +1300,7 @@ TEST_CASE(scanner_mesh_gains_few_folds)
                       b = MD::count_folded_faces(without);
     std::cout << "  " << name << ": folded " << folded << " -> " << a << " (" << b
               << " without the repair)" << std::endl;
-    CHECK(a <= b + 3);
+    CHECK(a <= b);
     CHECK(all_finite(with));
   }
   return 0;

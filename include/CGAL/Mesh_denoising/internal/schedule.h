@@ -52,9 +52,8 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
     if(p.mesh.in_region.empty())
       std::vector<Vec3>().swap(field.normals);
   }
-  // the faces that bridge a gap (gap_vertices), found once on the input for every round
-  const std::vector<char> gaps =
-    s.repair_fold_overs ? gap_vertices(p.mesh, p.mesh.points) : std::vector<char>();
+  // the faces that bridge a gap (gap_faces), found once on the input for every round
+  const Gap_faces gaps = s.repair_fold_overs ? gap_faces(p.mesh, p.mesh.points) : Gap_faces();
   const double normal_share = local ? 0.5 : 0.0, round_share = progress.scale / double(rounds);
   for(unsigned r = 0; r < rounds; ++r)
   {

@@ -57,42 +57,34 @@ inline void limit_steps(const Flat_mesh& m, const std::vector<Vec3>& x, std::vec
     step[v] = scale[v] * step[v];
 }
 
-// What a call of update_vertices does besides the iterations of Sun et al.
-struct Vertex_update
-{
-  unsigned iterations = 0;
-  bool prevent_inversions = false; // see limit_steps
-  bool repair_fold_overs = false;  // the tangential term and the fold sweep, see update_vertices
-  // no vertex ends farther than this from its position in `input` (the positions the whole
-  // pipeline started from, which may differ from those of this call's x); HUGE_VAL: no bound
-  double maximum_displacement = HUGE_VAL;
-  const std::vector<Vec3>* input = nullptr;
-  Crease_motion creases = Crease_motion::fit; // how the vertices of constrained edges move
-  bool sweep_folds = true; // with repair_fold_overs: end with the fold sweep (sweep_folds)
-  // with repair_fold_overs: per vertex, 1 on a face that bridges a gap (gap_vertices), or empty
-  // for none; nullptr: found by the call, at `input` (or at x where no input is given)
-  const std::vector<char>* gaps = nullptr;
-  bool gap_rule = true; // false: every vertex takes the tangential step (the fold sweep's)
-};
-
 // A face that bridges a gap, as a scanner's triangulation lays them across holes in its range
 // image: an edge longer than gap_edge_length times the root mean square of the mesh's edges
 // (each counted once per face it borders), and gap_elongation times as long as the face is high
-// over it. Its centroid lies far along the gap, so the tangential term's umbrella step (below)
-// drags its vertices towards it, and the normal term then folds the small faces around them.
-// Its vertices take the tangential step only where a face around them is folded against its
-// target. Measured on the raw scans (doc/results.md, "Fold-overs"): bunny-scan-bun000 came out
-// with 60 folded faces with the repair and 31 without it, and now 32 with it; rabbit 3 and
-// now 0, as without the repair. Noise does not make such faces: on the benchmark's 72 cases the
-// rule changes the output of two models only, by at most 0.14% of E_v.
+// over it. Its centroid is not near its vertices in any sense the tangential term's umbrella
+// step means: it lies far along the gap, and drew each of them towards it, after which the normal
+// term folded the small faces around them. So the vertices of such faces take the tangential step
+// only where a face around them is folded against its target, and then towards the mean of the
+// centroids of their other faces (none where they have no other): the rest of the time their
+// ring is one-sided, as a border vertex's is, and the umbrella step would draw them into the
+// mesh (0.49 against 0.17 mean edge lengths from where the update alone leaves them, on average,
+// on bunny-scan-bun000 where they always take it). Measured on the raw scans (doc/results.md,
+// "Fold-overs"): bunny-scan-bun000 came out with 60 folded faces with the repair and 31 without
+// it, and now 11 with it (23 in the input); rabbit 3 and now 0, as without the repair. Noise does
+// not make such faces: on the benchmark's 72 cases the rule changes the output of four models
+// only, by at most 0.12% of E_v.
 constexpr double gap_edge_length = 3.0;
 constexpr double gap_elongation = 8.0;
 
-// Per vertex of m, 1 where it is a vertex of a face that bridges a gap at the positions x (see
-// gap_edge_length); empty where there is none.
-inline std::vector<char> gap_vertices(const Flat_mesh& m, const std::vector<Vec3>& x)
+// The faces of m that bridge a gap at the positions x (see gap_edge_length), and the vertices of
+// those faces: 1 per face and per vertex; both empty where there is none.
+struct Gap_faces
 {
-  std::vector<char> gap;
+  std::vector<char> face, vertex;
+};
+
+inline Gap_faces gap_faces(const Flat_mesh& m, const std::vector<Vec3>& x)
+{
+  Gap_faces gap;
   const std::size_t nf = m.number_of_faces();
   if(nf == 0)
     return gap;
@@ -118,13 +110,35 @@ inline std::vector<char> gap_vertices(const Flat_mesh& m, const std::vector<Vec3
     // the longest edge over the height on it: l^2 / |2A|
     if(l2 > long2 && l2 > gap_elongation * std::sqrt(squared_length(cross(a, c))))
     {
-      if(gap.empty())
-        gap.assign(m.number_of_vertices(), 0);
-      gap[t[0]] = gap[t[1]] = gap[t[2]] = 1;
+      if(gap.face.empty())
+      {
+        gap.face.assign(nf, 0);
+        gap.vertex.assign(m.number_of_vertices(), 0);
+      }
+      gap.face[f] = 1;
+      gap.vertex[t[0]] = gap.vertex[t[1]] = gap.vertex[t[2]] = 1;
     }
   }
   return gap;
 }
+
+// What a call of update_vertices does besides the iterations of Sun et al.
+struct Vertex_update
+{
+  unsigned iterations = 0;
+  bool prevent_inversions = false; // see limit_steps
+  bool repair_fold_overs = false;  // the tangential term and the fold sweep, see update_vertices
+  // no vertex ends farther than this from its position in `input` (the positions the whole
+  // pipeline started from, which may differ from those of this call's x); HUGE_VAL: no bound
+  double maximum_displacement = HUGE_VAL;
+  const std::vector<Vec3>* input = nullptr;
+  Crease_motion creases = Crease_motion::fit; // how the vertices of constrained edges move
+  bool sweep_folds = true; // with repair_fold_overs: end with the fold sweep (sweep_folds)
+  // with repair_fold_overs: the faces that bridge a gap (gap_faces); nullptr: found by the call,
+  // at `input` (or at x where no input is given)
+  const Gap_faces* gaps = nullptr;
+  bool gap_rule = true; // false: no face is taken as bridging a gap (the fold sweep's)
+};
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
 inline void keep_within(Vec3& x, const Vec3& from, double bound)
@@ -323,11 +337,11 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
   const std::vector<Vec3>& input = u.input ? *u.input : start;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
-  // the vertices of faces that bridge a gap, which take the tangential step only to unfold
-  std::vector<char> own_gaps;
+  // the faces that bridge a gap, whose centroids the umbrella step leaves out (gap_faces)
+  Gap_faces own_gaps;
   if(tangential && u.gap_rule && !u.gaps)
-    own_gaps = gap_vertices(m, u.input ? *u.input : x);
-  const std::vector<char>& gaps = u.gaps && u.gap_rule ? *u.gaps : own_gaps;
+    own_gaps = gap_faces(m, u.input ? *u.input : x);
+  const Gap_faces& gaps = u.gaps && u.gap_rule ? *u.gaps : own_gaps;
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
   std::vector<std::array<double, 7>> frame;
   std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
@@ -480,13 +494,31 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             d = normal_step(v, s);
             if(slide)
               d = along_crease(v, d);
-            if(!gaps.empty() && gaps[v] && !folded_around(m, tf, Index(v)))
+            double share = frame[v][6]; // 1 / the number of centroids in sc
+            if(!gaps.vertex.empty() && gaps.vertex[v])
             {
-              step[v] = u.prevent_inversions ? d : moved(v, d);
-              continue;
+              if(!folded_around(m, tf, Index(v)))
+              {
+                step[v] = u.prevent_inversions ? d : moved(v, d);
+                continue;
+              }
+              // the centroids of v's faces that do not bridge a gap
+              sc = Vec3{};
+              unsigned kept = 0;
+              for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
+              {
+                const Index f = m.vertex_faces.items[k];
+                if(!gaps.face[f])
+                {
+                  sc += tf[f].c;
+                  ++kept;
+                }
+              }
+              share = kept > 0 ? 1.0 / double(kept) : 0.0;
             }
             const std::array<double, 6>& q = free[v];
-            const Vec3 l = frame[v][6] * sc - (x[v] - o); // to the mean of the centroids
+            // to the mean of the centroids (none for a vertex of gap faces only)
+            const Vec3 l = share > 0 ? share * sc - (x[v] - o) : Vec3{};
             Vec3 dt = tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
                                              q[1] * l.x + q[3] * l.y + q[4] * l.z,
                                              q[2] * l.x + q[4] * l.y + q[5] * l.z};
