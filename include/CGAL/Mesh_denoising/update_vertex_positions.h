@@ -33,7 +33,10 @@ namespace Mesh_denoising {
   where it would fold a face that agrees with its target normal (keeping at least half of that
   face's area along the normal, the face's other corners held): on scanner meshes, whose
   triangulations bridge gaps with long slivers, the plain step would fold small faces next to
-  them.
+  them. For the same reason the vertices of a face that bridges a gap (an edge longer than 3
+  times the root mean square edge of the mesh, and 8 times the face's height over it) take the
+  step only where a face around them is folded against its target normal, and then towards the
+  centroids of their other faces.
 
   \tparam TriangleMesh a model of `FaceListGraph`
   \tparam FaceNormalMap a model of `ReadablePropertyMap` from `face_descriptor` to a vector type
