@@ -1279,9 +1279,14 @@ TEST_CASE(gap_bridging_faces_keep_their_vertices)
 // Raw range scans, whose triangulations bridge gaps with slivers of up to 35 mean edge lengths:
 // the repair's tangential step, cut where it would fold a face and not taken at the slivers'
 // vertices but to unfold (gap_bridging_faces_keep_their_vertices), adds no folds to speak of.
-// Measured on bunny-scan-bun000: 23 folded faces in the input, 11 in the output with the repair
-// and 31 without it (60 with the repair before the slivers' vertices were held, 191 before the
-// cut); on rabbit, 0 in the input and 0 either way (3 before).
+// Nor does it draw a vertex along a sliver, across the gap: no vertex ends farther from its
+// input position than 2 mean edge lengths beyond the farthest of the update alone (the tangential
+// term moves vertices along the surface by up to about one: 1.2 against 0.5 on rabbit). Measured
+// on bunny-scan-bun000:
+// 23 folded faces in the input, 19 in the output with the repair and 31 without it (60 with the
+// repair before the slivers' vertices were held, 191 before the cut); the farthest vertex 4.2
+// mean edge lengths from its input with the repair and without it (15.5 with the repair when the
+// fold sweep still took the slivers' centroids); on rabbit, 0 folded faces either way (3 before).
 TEST_CASE(scanner_mesh_gains_few_folds)
 {
   for(const std::string name : {"bunny-scan-bun000.obj", "rabbit.obj"})
@@ -1298,9 +1303,20 @@ TEST_CASE(scanner_mesh_gains_few_folds)
     CHECK(MD::denoise_mesh(without, params::repair_fold_overs(false)));
     const std::size_t folded = MD::count_folded_faces(input), a = MD::count_folded_faces(with),
                       b = MD::count_folded_faces(without);
+    double farthest_with = 0, farthest_without = 0;
+    for(auto v : vertices(input))
+    {
+      farthest_with = std::max(farthest_with, CGAL::squared_distance(with.point(v), input.point(v)));
+      farthest_without =
+        std::max(farthest_without, CGAL::squared_distance(without.point(v), input.point(v)));
+    }
+    farthest_with = std::sqrt(farthest_with);
+    farthest_without = std::sqrt(farthest_without);
     std::cout << "  " << name << ": folded " << folded << " -> " << a << " (" << b
-              << " without the repair)" << std::endl;
+              << " without the repair); farthest move " << farthest_with << " ("
+              << farthest_without << " without the repair)" << std::endl;
     CHECK(a <= b);
+    CHECK(farthest_with <= farthest_without + 2 * MD::mean_edge_length(input));
     CHECK(all_finite(with));
   }
   return 0;

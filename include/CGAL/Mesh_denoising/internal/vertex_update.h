@@ -137,7 +137,7 @@ struct Vertex_update
   // with repair_fold_overs: the faces that bridge a gap (gap_faces); nullptr: found by the call,
   // at `input` (or at x where no input is given)
   const Gap_faces* gaps = nullptr;
-  bool gap_rule = true; // false: no face is taken as bridging a gap (the fold sweep's)
+  bool gap_rule = true; // false: no face is taken as bridging a gap
 };
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
@@ -789,7 +789,20 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
     }
     Vertex_update v = u;
     v.iterations = sweep_iterations;
-    v.gap_rule = false; // the sweep moves the folds' neighbourhoods only, to unfold them
+    // the faces that bridge a gap, in the neighbourhood's numbering: the sweep's umbrella steps
+    // leave their centroids out too (without that, on bunny-scan-bun000 a vertex of one was drawn
+    // 15 mean edge lengths along its sliver, against at most 4 for any vertex in the update alone)
+    Gap_faces gaps;
+    if(u.gaps && !u.gaps->face.empty())
+    {
+      gaps.face.resize(n.face.size());
+      for(std::size_t i = 0; i < n.face.size(); ++i)
+        gaps.face[i] = u.gaps->face[n.face[i]];
+      gaps.vertex.resize(n.vertex.size());
+      for(std::size_t i = 0; i < n.vertex.size(); ++i)
+        gaps.vertex[i] = u.gaps->vertex[n.vertex[i]];
+    }
+    v.gaps = &gaps;
     if(u.input)
     {
       input.resize(n.vertex.size());
@@ -861,6 +874,13 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   Vertex_update v = u;
   if(bounded && !u.input)
     v.input = &start;
+  // the faces that bridge a gap, found once for the iterations and the sweep
+  Gap_faces gaps;
+  if(v.gap_rule && !v.gaps)
+  {
+    gaps = gap_faces(m, v.input ? *v.input : x);
+    v.gaps = &gaps;
+  }
   std::vector<Vec3> area; // the iterations' g, reused by the sweep
   if(!update_vertices_once(m, normals, v, x, progress, exec, &o, &area))
     return false;
