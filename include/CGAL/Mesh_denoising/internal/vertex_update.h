@@ -64,14 +64,14 @@ inline void limit_steps(const Flat_mesh& m, const std::vector<Vec3>& x, std::vec
 // step means: it lies far along the gap, and drew each of them towards it, after which the normal
 // term folded the small faces around them. So the vertices of such faces take the tangential step
 // only where a face around them is folded against its target, and then towards the mean of the
-// centroids of their other faces (none where they have no other): the rest of the time their
-// ring is one-sided, as a border vertex's is, and the umbrella step would draw them into the
-// mesh (0.49 against 0.17 mean edge lengths from where the update alone leaves them, on average,
+// centroids of their other faces (none where they have no other), in the fold sweep's iterations
+// too: the rest of the time their ring is one-sided, as a border vertex's is, and the umbrella
+// step would draw them into the mesh (0.49 against 0.17 mean edge lengths from where the update alone leaves them, on average,
 // on bunny-scan-bun000 where they always take it). Measured on the raw scans (doc/results.md,
 // "Fold-overs"): bunny-scan-bun000 came out with 60 folded faces with the repair and 31 without
-// it, and now 11 with it (23 in the input); rabbit 3 and now 0, as without the repair. Noise does
+// it, and now 19 with it (23 in the input); rabbit 3 and now 0, as without the repair. Noise does
 // not make such faces: on the benchmark's 72 cases the rule changes the output of four models
-// only, by at most 0.12% of E_v.
+// only, by at most 0.33% of E_v.
 constexpr double gap_edge_length = 3.0;
 constexpr double gap_elongation = 8.0;
 
@@ -137,7 +137,6 @@ struct Vertex_update
   // with repair_fold_overs: the faces that bridge a gap (gap_faces); nullptr: found by the call,
   // at `input` (or at x where no input is given)
   const Gap_faces* gaps = nullptr;
-  bool gap_rule = true; // false: no face is taken as bridging a gap
 };
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
@@ -339,9 +338,9 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   const Vec3 o = origin ? *origin : bounding_box_center(x);
   // the faces that bridge a gap, whose centroids the umbrella step leaves out (gap_faces)
   Gap_faces own_gaps;
-  if(tangential && u.gap_rule && !u.gaps)
+  if(tangential && !u.gaps)
     own_gaps = gap_faces(m, u.input ? *u.input : x);
-  const Gap_faces& gaps = u.gaps && u.gap_rule ? *u.gaps : own_gaps;
+  const Gap_faces& gaps = u.gaps ? *u.gaps : own_gaps;
   // per vertex: M_v as xx, xy, xz, yy, yz, zz, then 1/|F(v)| (0 for a vertex that does not move)
   std::vector<std::array<double, 7>> frame;
   std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
@@ -876,7 +875,7 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
     v.input = &start;
   // the faces that bridge a gap, found once for the iterations and the sweep
   Gap_faces gaps;
-  if(v.gap_rule && !v.gaps)
+  if(!v.gaps)
   {
     gaps = gap_faces(m, v.input ? *v.input : x);
     v.gaps = &gaps;
