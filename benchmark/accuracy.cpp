@@ -2,7 +2,13 @@
 // defaults and over a parameter grid, and appends the results to CSV files.
 //
 //   accuracy --label NAME --clean CLEAN (--noisy NOISY | --noise gaussian|impulsive|normal|mixed --level L --seed S)
-//            [--grid quick|full|none] --out DIR
+//            [--grid quick|full|none] [--draws N] --out DIR
+//
+// --draws N (generated noise only): afterwards, the three methods' defaults with and without the
+// repair on N draws of the same noise, the seeds S + 1000 j for j = 0 .. N - 1 (draw 0 is the
+// case itself), one row per draw and method in DIR/draws.csv, and per method the mean, the
+// standard deviation and the range of the ratio of E_v with the repair to E_v without it: how
+// much of a change seen on one draw is the draw's.
 //
 // --grid none: this package's three methods at their defaults only, with and without the repair
 // (no grid, no baselines), for a quick look at what a change of the defaults does.
@@ -21,6 +27,7 @@
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
 #include <CGAL/Mesh_denoising/metrics.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -343,6 +350,7 @@ int main(int argc, char** argv)
     std::string clean, noisy, noise_kind, out = ".", grid = "full";
     double level = 0;
     unsigned long seed = 1;
+    int draws = 0;
     for(int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
@@ -359,12 +367,33 @@ int main(int argc, char** argv)
       else if(a == "--seed") seed = std::stoul(next());
       else if(a == "--grid") grid = next();
       else if(a == "--out") out = next();
+      else if(a == "--draws") draws = std::stoi(next());
       else throw std::runtime_error("unknown option " + a);
     }
     if(c.label.empty() || clean.empty() || (noisy.empty() == noise_kind.empty()))
       throw std::runtime_error("usage: accuracy --label NAME --clean CLEAN (--noisy NOISY | --noise KIND --level L --seed S) [--grid quick|full|none] --out DIR");
+    if(draws < 0 || (draws > 0 && !noisy.empty()))
+      throw std::runtime_error("--draws needs a count of at least 1 and --noise");
     c.clean = read_mesh(clean);
     c.model = std::filesystem::path(clean).stem().string();
+    // the noisy mesh of one seed
+    auto add = [&](Mesh& m, unsigned long s) {
+      if(noise_kind == "gaussian")
+        MD::add_noise(m, MD::Noise::gaussian, level, s);
+      else if(noise_kind == "impulsive")
+        MD::add_noise(m, MD::Noise::impulsive, level, s, 0.1);
+      else if(noise_kind == "normal")
+        MD::add_noise(m, MD::Noise::gaussian_normal, level, s);
+      else if(noise_kind == "mixed")
+      {
+        // Gaussian noise of half the level in random directions, then impulses of the level
+        // along the normals on a tenth of the vertices
+        MD::add_noise(m, MD::Noise::gaussian, 0.5 * level, s);
+        MD::add_noise(m, MD::Noise::impulsive, level, s + 1000, 0.1);
+      }
+      else
+        throw std::runtime_error("unknown noise " + noise_kind);
+    };
     if(!noisy.empty())
     {
       c.noisy = read_mesh(noisy);
@@ -375,21 +404,7 @@ int main(int argc, char** argv)
     else
     {
       c.noisy = c.clean;
-      if(noise_kind == "gaussian")
-        MD::add_noise(c.noisy, MD::Noise::gaussian, level, seed);
-      else if(noise_kind == "impulsive")
-        MD::add_noise(c.noisy, MD::Noise::impulsive, level, seed, 0.1);
-      else if(noise_kind == "normal")
-        MD::add_noise(c.noisy, MD::Noise::gaussian_normal, level, seed);
-      else if(noise_kind == "mixed")
-      {
-        // Gaussian noise of half the level in random directions, then impulses of the level
-        // along the normals on a tenth of the vertices
-        MD::add_noise(c.noisy, MD::Noise::gaussian, 0.5 * level, seed);
-        MD::add_noise(c.noisy, MD::Noise::impulsive, level, seed + 1000, 0.1);
-      }
-      else
-        throw std::runtime_error("unknown noise " + noise_kind);
+      add(c.noisy, seed);
       c.noise = noise_kind + " " + fmt(level);
     }
     c.mel = MD::mean_edge_length(c.clean);
@@ -436,17 +451,50 @@ int main(int argc, char** argv)
                   b.ev / c.mel, best_cfg->params.c_str(), m.grid.size(), seconds(t_method));
     }
     // the same defaults without the fold-over repair
-    for(const Config& cfg :
-        {Config{"Scheme I", "defaults repair_fold_overs=false",
-                [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::repair_fold_overs(false)); }},
-         Config{"Scheme II", "defaults repair_fold_overs=false",
-                [](Mesh& x) {
-                  MD::denoise_mesh(x, MD::parameters::scheme(MD::Scheme::global).repair_fold_overs(false));
-                }},
-         Config{"Guided", "defaults repair_fold_overs=false", [](Mesh& x) {
-                  MD::denoise_mesh(x, MD::parameters::guidance(MD::Guidance::patch).repair_fold_overs(false));
-                }}})
+    const std::vector<Config> keeping{
+      Config{"Scheme I", "defaults repair_fold_overs=false",
+             [](Mesh& x) { MD::denoise_mesh(x, MD::parameters::repair_fold_overs(false)); }},
+      Config{"Scheme II", "defaults repair_fold_overs=false",
+             [](Mesh& x) {
+               MD::denoise_mesh(x, MD::parameters::scheme(MD::Scheme::global).repair_fold_overs(false));
+             }},
+      Config{"Guided", "defaults repair_fold_overs=false", [](Mesh& x) {
+               MD::denoise_mesh(x, MD::parameters::guidance(MD::Guidance::patch).repair_fold_overs(false));
+             }}};
+    for(const Config& cfg : keeping)
       write_table_row(out, c, cfg, "defaults-keep-fold-overs", run_config(c, cfg, false));
+    // the repair's ratio on other draws of the same noise (methods[0..2] are this package's)
+    for(std::size_t k = 0; draws > 0 && k < keeping.size(); ++k)
+    {
+      std::vector<double> ratios;
+      for(int j = 0; j < draws; ++j)
+      {
+        const unsigned long s = seed + 1000ul * unsigned(j);
+        Mesh with = c.clean;
+        add(with, s);
+        Mesh without = with;
+        methods[k].defaults.run(with);
+        keeping[k].run(without);
+        const double ew = c.truth->vertex_error(with), eo = c.truth->vertex_error(without);
+        ratios.push_back(ew / eo);
+        append_row(out + "/draws.csv", "case,method,draw,seed,E_v_over_mel_with,E_v_over_mel_without,ratio",
+                   c.label + "," + keeping[k].method + "," + std::to_string(j) + "," + std::to_string(s) +
+                     "," + fmt(ew / c.mel) + "," + fmt(eo / c.mel) + "," + fmt(ew / eo));
+      }
+      double mean = 0;
+      for(double r : ratios)
+        mean += r;
+      mean /= double(draws);
+      double var = 0;
+      for(double r : ratios)
+        var += (r - mean) * (r - mean);
+      const double sd = draws > 1 ? std::sqrt(var / double(draws - 1)) : 0.0;
+      std::printf("%-28s %-10s repair / without over %d draws: this draw %.4f, mean %.4f, sd %.4f, "
+                  "range %.4f to %.4f\n",
+                  c.label.c_str(), keeping[k].method.c_str(), draws, ratios[0], mean, sd,
+                  *std::min_element(ratios.begin(), ratios.end()),
+                  *std::max_element(ratios.begin(), ratios.end()));
+    }
     std::printf("%-28s done in %.1f s\n", c.label.c_str(), seconds(t_all));
     return 0;
   }
