@@ -1902,7 +1902,7 @@ namespace {
 
 // A spherical cap over a disk sampled in rings whose spacing grows with the radius, so that the
 // faces near the rim are some 20 times the size of those near the centre (a hole there).
-Mesh uneven_cap()
+Mesh uneven_cap(bool flat = false) // flat: the same rings in the plane z = 0, an annulus
 {
   Mesh m;
   const int around = 64, rings = 32;
@@ -1914,7 +1914,7 @@ Mesh uneven_cap()
     {
       const double t = (2.0 * CGAL_PI * (a + 0.5 * (k % 2))) / around, x = r * std::cos(t),
                    y = r * std::sin(t);
-      v.push_back(m.add_vertex(Point(x, y, std::sqrt(4.0 - x * x - y * y))));
+      v.push_back(m.add_vertex(Point(x, y, flat ? 0.0 : std::sqrt(4.0 - x * x - y * y))));
     }
   for(int k = 0; k + 1 < rings; ++k)
     for(int a = 0; a < around; ++a)
@@ -2110,6 +2110,81 @@ TEST_CASE(adaptive_sigma_c_on_a_refined_cylinder)
               << " adaptive" << std::endl;
     CHECK(ea < 0.8 * eu);
   }
+  return 0;
+}
+
+// On a mesh whose faces differ much in size by design, the umbrella step of the repair would even
+// them out; there a vertex's tangential steps are bounded, summed over the call, to 0.1 mean edge
+// lengths, but at a vertex that unfolds a face. On the flat annulus of uneven_cap, whose faces
+// grow 20-fold outwards, jittered, with targets along its normal (so that only the tangential term moves
+// anything), no vertex moves farther than the bound, where without it they move by several times
+// as much; a vertex pushed through its ring is unfolded all the same.
+TEST_CASE(uneven_faces_bound_the_tangential_steps)
+{
+  namespace MDI = MD::internal;
+  // jittered in the plane by up to a fifth of the spacing of its ring (the rings but the first
+  // and last, whose vertices are on the border)
+  Mesh grid = uneven_cap(true);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  for(auto v : vertices(grid))
+    if(!is_border(v, grid))
+    {
+      const Point& p = grid.point(v);
+      const double spacing = 2.0 * CGAL_PI / 64.0 * std::sqrt(p.x() * p.x() + p.y() * p.y());
+      grid.point(v) = Point(p.x() + spacing * jitter(random), p.y() + spacing * jitter(random), 0);
+    }
+  auto flat = [](const Mesh& m) {
+    return MDI::read_problem(m, MDI::Settings(), params::default_values(), false).mesh;
+  };
+  const MDI::Flat_mesh fm = flat(grid);
+  const double bound = MDI::tangential_bound(fm, fm.points);
+  CHECK(bound < HUGE_VAL);
+  const MDI::Flat_mesh fandisk = flat(load(shipped + "/fandisk_noisy.off"));
+  CHECK(MDI::tangential_bound(fandisk, fandisk.points) == HUGE_VAL);
+  auto farthest = [&](const std::vector<MDI::Vec3>& x) {
+    double d = 0;
+    for(std::size_t v = 0; v < x.size(); ++v)
+      d = std::max(d, std::sqrt(squared_length(x[v] - fm.points[v])));
+    return d;
+  };
+  // the update with the repair, its bound measured by the call and turned off; the targets are
+  // the annulus' own normal
+  const double side =
+    CGAL::Polygon_mesh_processing::compute_face_normal(*faces(grid).first, grid).z() > 0 ? 1.0 : -1.0;
+  const std::vector<MDI::Vec3> up(fm.number_of_faces(), MDI::Vec3{0, 0, side});
+  MDI::Vertex_update u;
+  u.iterations = 10;
+  u.repair_fold_overs = true;
+  std::vector<MDI::Vec3> bounded = fm.points, free = fm.points;
+  CHECK(MDI::update_vertices(fm, up, u, bounded, MDI::Progress{}));
+  u.tangential_bound = HUGE_VAL;
+  CHECK(MDI::update_vertices(fm, up, u, free, MDI::Progress{}));
+  std::cout << std::setprecision(4) << "  annulus: farthest tangential move " << farthest(bounded)
+            << " with the bound (" << bound << "), " << farthest(free) << " without it" << std::endl;
+  CHECK(farthest(bounded) <= bound * (1 + 1e-9));
+  CHECK(farthest(free) > 2 * bound);
+  for(const MDI::Vec3& p : bounded)
+    CHECK(p.z == 0);
+  // the public call does the same
+  Mesh repaired = grid;
+  auto normal = [&](Mesh& m) {
+    return m.add_property_map<Mesh::Face_index, Vector>("f:up", Vector(0, 0, side)).first;
+  };
+  CHECK(MD::update_vertex_positions(repaired, normal(repaired)));
+  for(auto v : vertices(repaired))
+    CHECK(repaired.point(v) == Point(bounded[fm.vertex(v.idx())].x, bounded[fm.vertex(v.idx())].y, 0));
+
+  // a vertex pushed through its ring folds its faces, and is unfolded
+  Mesh pushed = grid;
+  const Mesh::Vertex_index p(20 * 64), q(21 * 64); // rings 20 and 21, on the x axis
+  pushed.point(p) = Point(1.05 * pushed.point(q).x(), pushed.point(p).y(), 0);
+  const std::size_t folded = MD::count_folded_faces(pushed);
+  CHECK(folded > 0);
+  CHECK(MD::update_vertex_positions(pushed, normal(pushed)));
+  std::cout << "  annulus, a vertex pushed through its ring: " << folded
+            << " folded faces, " << MD::count_folded_faces(pushed) << " after the update" << std::endl;
+  CHECK(MD::count_folded_faces(pushed) == 0);
   return 0;
 }
 

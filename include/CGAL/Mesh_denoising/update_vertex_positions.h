@@ -36,7 +36,12 @@ namespace Mesh_denoising {
   them. For the same reason the vertices of a face that bridges a gap (an edge longer than 3
   times the root mean square edge of the mesh, and 8 times the face's height over it) take the
   step only where a face around them is folded against its target normal, and then towards the
-  centroids of their other faces.
+  centroids of their other faces. And where the faces differ much in size by design (at least
+  half of the area in faces of more than 4 times the area of an equilateral triangle of the mean
+  edge length, as on a locally refined part), the tangential steps of a vertex sum to at most
+  0.1 mean edge lengths over the call, except at a vertex with a face folded against its target:
+  the step would even the faces out otherwise, sliding the vertices along the surface far beyond
+  the noise.
 
   \tparam TriangleMesh a model of `FaceListGraph`
   \tparam FaceNormalMap a model of `ReadablePropertyMap` from `face_descriptor` to a vector type

@@ -122,6 +122,47 @@ inline Gap_faces gap_faces(const Flat_mesh& m, const std::vector<Vec3>& x)
   return gap;
 }
 
+// Faces that differ much in size by design: at least uneven_faces_share of the area lies in faces
+// of more than uneven_faces_ratio times the area of an equilateral triangle of the mean edge
+// length, as on a mesh refined locally (the benchmark's cylinder-refined: 0.93; every other mesh
+// of the benchmark 0.13 or less: sharp-sphere 0.13, octa-flower 0.04). The ratio 4 is twice the
+// spacing, as in the test that takes the adaptive spatial width (uneven_spacing). There the
+// umbrella step evens the faces out: the vertices slide along the surface towards the large
+// faces, far beyond the noise, and E_v rises (cylinder-refined gaussian-0.1 with Scheme II: 1.061
+// times E_v without the repair, over ten draws of the noise). So on such a mesh the tangential
+// steps of a vertex are bounded, summed over a call of update_vertices_once, to
+// uneven_tangential_bound mean edge lengths, except at a vertex with a face folded against its
+// target, which unfolds as anywhere else (then 0.991; doc/results.md, "Fold-overs").
+constexpr double uneven_faces_ratio = 4.0, uneven_faces_share = 0.5;
+constexpr double uneven_tangential_bound = 0.1;
+
+// The bound on the summed tangential steps of a vertex on m at the positions x: HUGE_VAL unless
+// its faces are uneven (above), in the units of x.
+inline double tangential_bound(const Flat_mesh& m, const std::vector<Vec3>& x)
+{
+  const std::size_t nf = m.number_of_faces();
+  std::vector<double> area(nf);
+  double edges = 0, total = 0;
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const auto& t = m.faces[f];
+    edges += std::sqrt(squared_length(x[t[1]] - x[t[0]])) +
+             std::sqrt(squared_length(x[t[2]] - x[t[1]])) +
+             std::sqrt(squared_length(x[t[0]] - x[t[2]]));
+    area[f] = 0.5 * std::sqrt(squared_length(area_normal(m, x, f)));
+    total += area[f];
+  }
+  if(nf == 0 || !(total > 0))
+    return HUGE_VAL;
+  const double mel = edges / (3.0 * double(nf));
+  const double large = uneven_faces_ratio * std::sqrt(3.0) / 4.0 * mel * mel;
+  double wide = 0;
+  for(double a : area)
+    if(a > large)
+      wide += a;
+  return wide >= uneven_faces_share * total ? uneven_tangential_bound * mel : HUGE_VAL;
+}
+
 // What a call of update_vertices does besides the iterations of Sun et al.
 struct Vertex_update
 {
@@ -137,6 +178,10 @@ struct Vertex_update
   // with repair_fold_overs: the faces that bridge a gap (gap_faces); nullptr: found by the call,
   // at `input` (or at x where no input is given)
   const Gap_faces* gaps = nullptr;
+  // with repair_fold_overs: the bound on a vertex's tangential steps summed over a call of
+  // update_vertices_once (tangential_bound; HUGE_VAL: none); negative: update_vertices measures
+  // it at `input` (or at x where no input is given), and the fold sweep has none
+  double tangential_bound = -1;
 };
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
@@ -279,6 +324,26 @@ inline bool folded_around(const Flat_mesh& m, const std::vector<Tangential_face>
   return false;
 }
 
+// The tangential step dt of a vertex whose earlier ones sum to `drift`, shortened so that the sum
+// stays within `bound` (or within its length so far, where an unfolding took it beyond), unless
+// the vertex unfolds a face (`unfolds`: then it is whole); `drift` takes the step.
+inline Vec3 within_drift(Vec3& drift, Vec3 dt, double bound, bool unfolds)
+{
+  if(!unfolds)
+  {
+    const double d2 = squared_length(drift);
+    const double limit2 = std::max(bound * bound, d2);
+    if(squared_length(drift + dt) > limit2)
+    {
+      // the t in [0, 1] with |drift + t dt| = the limit
+      const double a = squared_length(dt), b = dot(drift, dt);
+      dt = ((-b + std::sqrt(std::max(0.0, b * b - a * (d2 - limit2)))) / a) * dt;
+    }
+  }
+  drift += dt;
+  return dt;
+}
+
 // Asks for the cache line at p ahead of its use: the iterations gather their faces' records
 // through vertex_faces, an indirection the hardware does not foresee.
 inline void prefetch(const void* p)
@@ -308,7 +373,8 @@ constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-
 // normals around v leave free: the tangent plane on a smooth part, the feature line on a crease,
 // none at a corner. So it does not move the surface where the normals define it, and features
 // stay put. On the caller's creases, the tangential step is along the crease line, and none at
-// a junction, whatever the crease motion. The step is cut where it would fold a face (tangential_fraction).
+// a junction, whatever the crease motion. The step is cut where it would fold a face (tangential_fraction),
+// and on a mesh of uneven faces bounded in sum (u.tangential_bound, within_drift).
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
@@ -378,6 +444,11 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   // about 11 microseconds: 13 MB in 37 ms)
   std::vector<Vec3> g, step;
   std::vector<Tangential_face> tf; // with the tangential term
+  // with a bound on the tangential steps: each vertex's sum of them in this call
+  const bool tangential_bounded = tangential && u.tangential_bound >= 0 && u.tangential_bound < HUGE_VAL;
+  std::vector<Vec3> drift;
+  if(tangential_bounded)
+    drift.assign(nv, Vec3{});
   const Index incidences = Index(m.vertex_faces.items.size()); // for the prefetches
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
   // of each iteration that projects on it (zero for a vertex on no crease line)
@@ -525,10 +596,11 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
               dt = along_crease(v, dt);
             // a step within the margin times the least height folds no face; a longer one is
             // cut to what tangential_fraction allows
-            if(squared_length(dt) <= tangential_margin * tangential_margin * lowest)
-              d += dt;
-            else
-              d += tangential_fraction(m, normals, x, corner, tf, Index(v), dt) * dt;
+            if(!(squared_length(dt) <= tangential_margin * tangential_margin * lowest))
+              dt = tangential_fraction(m, normals, x, corner, tf, Index(v), dt) * dt;
+            if(tangential_bounded)
+              dt = within_drift(drift[v], dt, u.tangential_bound, folded_around(m, tf, Index(v)));
+            d += dt;
           }
           step[v] = u.prevent_inversions ? d : moved(v, d);
         }
@@ -864,13 +936,16 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   if(u.iterations == 0 || m.number_of_vertices() == 0)
     return true;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
+  Vertex_update v = u;
+  // the bound on the tangential steps of a mesh of uneven faces, from the input
+  if(u.repair_fold_overs && u.tangential_bound < 0)
+    v.tangential_bound = tangential_bound(m, u.input ? *u.input : x);
   // the sweep unfolds faces, which prevent_face_inversions forbids: not with the guard
   if(!(u.repair_fold_overs && u.sweep_folds) || u.prevent_inversions)
-    return update_vertices_once(m, normals, u, x, progress, exec, &o);
+    return update_vertices_once(m, normals, v, x, progress, exec, &o);
   // the sweep's bound is from the positions of this call too
   const bool bounded = u.maximum_displacement < HUGE_VAL;
   const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
-  Vertex_update v = u;
   if(bounded && !u.input)
     v.input = &start;
   // the faces that bridge a gap, found once for the iterations and the sweep
@@ -883,6 +958,7 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   std::vector<Vec3> area; // the iterations' g, reused by the sweep
   if(!update_vertices_once(m, normals, v, x, progress, exec, &o, &area))
     return false;
+  v.tangential_bound = HUGE_VAL; // the sweep only unfolds
   sweep_folds(m, normals, v, x, exec, o, area);
   return true;
 }
