@@ -141,7 +141,7 @@ constexpr double uneven_tangential_bound = 0.1;
 inline double tangential_bound(const Flat_mesh& m, const std::vector<Vec3>& x)
 {
   const std::size_t nf = m.number_of_faces();
-  std::vector<double> area(nf);
+  auto area = [&](std::size_t f) { return 0.5 * std::sqrt(squared_length(area_normal(m, x, f))); };
   double edges = 0, total = 0;
   for(std::size_t f = 0; f < nf; ++f)
   {
@@ -149,17 +149,19 @@ inline double tangential_bound(const Flat_mesh& m, const std::vector<Vec3>& x)
     edges += std::sqrt(squared_length(x[t[1]] - x[t[0]])) +
              std::sqrt(squared_length(x[t[2]] - x[t[1]])) +
              std::sqrt(squared_length(x[t[0]] - x[t[2]]));
-    area[f] = 0.5 * std::sqrt(squared_length(area_normal(m, x, f)));
-    total += area[f];
+    total += area(f);
   }
   if(nf == 0 || !(total > 0))
     return HUGE_VAL;
   const double mel = edges / (3.0 * double(nf));
   const double large = uneven_faces_ratio * std::sqrt(3.0) / 4.0 * mel * mel;
-  double wide = 0;
-  for(double a : area)
+  double wide = 0; // the areas again, rather than a buffer of them (a fresh page costs a fault)
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const double a = area(f);
     if(a > large)
       wide += a;
+  }
   return wide >= uneven_faces_share * total ? uneven_tangential_bound * mel : HUGE_VAL;
 }
 
