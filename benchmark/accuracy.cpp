@@ -421,10 +421,12 @@ int main(int argc, char** argv)
     if(!defaults_only)
       for(Method m : {unf(quick), bmf(quick, c.mel), pmc(quick, c.mel)})
         methods.push_back(std::move(m));
+    std::vector<double> defaults_ev; // per method, E_v of its defaults on this case's noise
     for(const Method& m : methods)
     {
       const auto t_method = Clock::now();
       const Scores d = run_config(c, m.defaults, true);
+      defaults_ev.push_back(d.ev);
       write_table_row(out, c, m.defaults, "defaults", d);
       if(defaults_only)
         continue;
@@ -461,8 +463,13 @@ int main(int argc, char** argv)
       Config{"Guided", "defaults repair_fold_overs=false", [](Mesh& x) {
                MD::denoise_mesh(x, MD::parameters::guidance(MD::Guidance::patch).repair_fold_overs(false));
              }}};
+    std::vector<double> keeping_ev; // the same without the repair
     for(const Config& cfg : keeping)
-      write_table_row(out, c, cfg, "defaults-keep-fold-overs", run_config(c, cfg, false));
+    {
+      const Scores k = run_config(c, cfg, false);
+      keeping_ev.push_back(k.ev);
+      write_table_row(out, c, cfg, "defaults-keep-fold-overs", k);
+    }
     // the repair's ratio on other draws of the same noise (methods[0..2] are this package's)
     for(std::size_t k = 0; draws > 0 && k < keeping.size(); ++k)
     {
@@ -470,12 +477,17 @@ int main(int argc, char** argv)
       for(int j = 0; j < draws; ++j)
       {
         const unsigned long s = seed + 1000ul * unsigned(j);
-        Mesh with = c.clean;
-        add(with, s);
-        Mesh without = with;
-        methods[k].defaults.run(with);
-        keeping[k].run(without);
-        const double ew = c.truth->vertex_error(with), eo = c.truth->vertex_error(without);
+        double ew = defaults_ev[k], eo = keeping_ev[k]; // draw 0: the runs above
+        if(j > 0)
+        {
+          Mesh with = c.clean;
+          add(with, s);
+          Mesh without = with;
+          methods[k].defaults.run(with);
+          keeping[k].run(without);
+          ew = c.truth->vertex_error(with);
+          eo = c.truth->vertex_error(without);
+        }
         ratios.push_back(ew / eo);
         append_row(out + "/draws.csv", "case,method,draw,seed,E_v_over_mel_with,E_v_over_mel_without,ratio",
                    c.label + "," + keeping[k].method + "," + std::to_string(j) + "," + std::to_string(s) +
