@@ -196,8 +196,13 @@ int main(int argc, char** argv)
       if(!guided)
       {
         x = p.mesh.points;
+        // the repair's bounds need the noise level, which denoise_mesh measures once for the
+        // automatic parameters where they are asked for, and otherwise for the repair
+        MDI::Vertex_update u = s.vertex_update();
+        if(u.repair_fold_overs)
+          stage("noise level", [&] { u.noise_level = MDI::estimate_noise(p.mesh, exec).level; });
         stage("vertex update", [&] {
-          MDI::update_vertices(p.mesh, normals, s.vertex_update(), x, MDI::Progress{}, exec);
+          MDI::update_vertices(p.mesh, normals, u, x, MDI::Progress{}, exec);
         });
       }
       stage("write back", [&] { MDI::write_points(m, p.mesh, x, np); });

@@ -1085,8 +1085,9 @@ TEST_CASE(fold_over_is_unfolded)
   CHECK(MD::count_folded_faces(kept) == folded);
   CHECK(MD::count_folded_faces(repaired) == 0);
   CHECK(off_plane == 0 && border_move == 0);
-  // back inside the ring it was pushed out of
-  CHECK(std::abs(repaired.point(pushed).x() - 5) < 0.5 && std::abs(repaired.point(pushed).y() - 5) < 0.5);
+  // back inside the ring it was pushed out of (only so far: the grid is clean, its noise level 0,
+  // and the tangential steps that do not unfold are bounded by it)
+  CHECK(std::abs(repaired.point(pushed).x() - 5) < 1 && std::abs(repaired.point(pushed).y() - 5) < 1);
 
   // Targets that agree with the fold (each face's own normal, folded ones pointing down), as the
   // bilateral filter leaves a cluster of faces folded together: the tangential term leaves faces
@@ -1243,17 +1244,26 @@ TEST_CASE(gap_bridging_faces_keep_their_vertices)
   auto up = [](const Mesh& m) {
     return m.property_map<Mesh::Face_index, Vector>("f:up").first;
   };
-  Mesh repaired = grid;
-  repaired.add_property_map<Mesh::Face_index, Vector>("f:up", Vector(0, 0, 1));
-  CHECK(MD::update_vertex_positions(repaired, up(repaired)));
+  // the internal update, with the repair's noise bounds lifted (the grid is clean: they would
+  // hold every vertex that unfolds nothing)
+  namespace MDI = MD::internal;
+  const MDI::Flat_mesh fm = MDI::read_problem(grid, MDI::Settings(), params::default_values(), false).mesh;
+  MDI::Vertex_update u;
+  u.iterations = 10;
+  u.repair_fold_overs = true;
+  u.tangential_bound = u.sweep_bound = HUGE_VAL;
+  std::vector<MDI::Vec3> x = fm.points;
+  CHECK(MDI::update_vertices(fm, std::vector<MDI::Vec3>(fm.number_of_faces(), MDI::Vec3{0, 0, 1}), u,
+                             x, MDI::Progress{}));
   std::size_t gap_moved = 0, others_moved = 0;
   double off_plane = 0;
   for(auto v : vertices(grid))
   {
-    const bool moved = repaired.point(v) != grid.point(v);
+    const MDI::Vec3& y = x[fm.vertex(v.idx())];
+    const bool moved = Point(y.x, y.y, y.z) != grid.point(v);
     const bool on_gap = std::find(gap.begin(), gap.end(), v) != gap.end();
     (on_gap ? gap_moved : others_moved) += moved ? 1 : 0;
-    off_plane = std::max(off_plane, std::abs(repaired.point(v).z()));
+    off_plane = std::max(off_plane, std::abs(y.z));
   }
   std::cout << "  bridged grid: " << gap_moved << " of " << gap.size()
             << " gap vertices moved, " << others_moved << " of " << num_vertices(grid) - gap.size()
@@ -2113,13 +2123,14 @@ TEST_CASE(adaptive_sigma_c_on_a_refined_cylinder)
   return 0;
 }
 
-// On a mesh whose faces differ much in size by design, the umbrella step of the repair would even
-// them out; there a vertex's tangential steps are bounded, summed over the call, to 0.1 mean edge
-// lengths, but at a vertex that unfolds a face. On the flat annulus of uneven_cap, whose faces
-// grow 20-fold outwards, jittered, with targets along its normal (so that only the tangential term moves
-// anything), no vertex moves farther than the bound, where without it they move by several times
-// as much; a vertex pushed through its ring is unfolded all the same.
-TEST_CASE(uneven_faces_bound_the_tangential_steps)
+// The repair's tangential steps are bounded, summed, but at a vertex that unfolds a face: by twice
+// the noise level (in mean edge lengths) on any mesh, and by 0.1 mean edge lengths on a mesh
+// whose faces differ much in size by design, whose faces the umbrella step would even out. On
+// the flat annulus of uneven_cap, whose faces grow 20-fold outwards, jittered, with targets along
+// its normal (so that only the tangential term moves anything), no vertex moves farther than the
+// bound, where without it they move by several times as much; a vertex pushed through its ring
+// is unfolded all the same. A clean plane (noise level 0) keeps every vertex where it is.
+TEST_CASE(the_repair_bounds_the_tangential_steps)
 {
   namespace MDI = MD::internal;
   // jittered in the plane by up to a fifth of the spacing of its ring (the rings but the first
@@ -2138,44 +2149,65 @@ TEST_CASE(uneven_faces_bound_the_tangential_steps)
     return MDI::read_problem(m, MDI::Settings(), params::default_values(), false).mesh;
   };
   const MDI::Flat_mesh fm = flat(grid);
-  const double bound = MDI::tangential_bound(fm, fm.points);
-  CHECK(bound < HUGE_VAL);
+  double mel = 0; // as the repair measures it: each face's three edges
+  for(const auto& t : fm.faces)
+    for(int k = 0; k < 3; ++k)
+      mel += std::sqrt(squared_length(fm.points[t[k]] - fm.points[t[(k + 1) % 3]]));
+  mel /= 3.0 * double(fm.number_of_faces());
+  // uneven: 0.1 mean edge lengths where the noise allows more (a level of 1: 2)
+  const double bound = MDI::repair_bounds(fm, fm.points, 1.0).tangential;
+  CHECK(std::abs(bound - 0.1 * mel) < 1e-9 * mel);
+  CHECK(std::abs(MDI::repair_bounds(fm, fm.points, 0.01).tangential - 0.02 * mel) < 1e-9 * mel);
+  CHECK(std::abs(MDI::repair_bounds(fm, fm.points, 0.01).sweep - 0.015 * mel) < 1e-9 * mel);
   const MDI::Flat_mesh fandisk = flat(load(shipped + "/fandisk_noisy.off"));
-  CHECK(MDI::tangential_bound(fandisk, fandisk.points) == HUGE_VAL);
+  CHECK(MDI::repair_bounds(fandisk, fandisk.points, -1).tangential == HUGE_VAL);
   auto farthest = [&](const std::vector<MDI::Vec3>& x) {
     double d = 0;
     for(std::size_t v = 0; v < x.size(); ++v)
       d = std::max(d, std::sqrt(squared_length(x[v] - fm.points[v])));
     return d;
   };
-  // the update with the repair, its bound measured by the call and turned off; the targets are
-  // the annulus' own normal
+  // the update with the repair, its bounds from a noise level of 1 and 0.01, and turned off; the
+  // targets are the annulus' own normal
   const double side =
     CGAL::Polygon_mesh_processing::compute_face_normal(*faces(grid).first, grid).z() > 0 ? 1.0 : -1.0;
   const std::vector<MDI::Vec3> up(fm.number_of_faces(), MDI::Vec3{0, 0, side});
   MDI::Vertex_update u;
   u.iterations = 10;
   u.repair_fold_overs = true;
-  std::vector<MDI::Vec3> bounded = fm.points, free = fm.points;
+  u.noise_level = 1.0;
+  std::vector<MDI::Vec3> bounded = fm.points, low = fm.points, free = fm.points;
   CHECK(MDI::update_vertices(fm, up, u, bounded, MDI::Progress{}));
-  u.tangential_bound = HUGE_VAL;
+  u.noise_level = 0.01;
+  CHECK(MDI::update_vertices(fm, up, u, low, MDI::Progress{}));
+  u.tangential_bound = u.sweep_bound = HUGE_VAL;
   CHECK(MDI::update_vertices(fm, up, u, free, MDI::Progress{}));
   std::cout << std::setprecision(4) << "  annulus: farthest tangential move " << farthest(bounded)
-            << " with the bound (" << bound << "), " << farthest(free) << " without it" << std::endl;
+            << " with the bound of uneven faces (" << bound << "), " << farthest(low)
+            << " with that of a noise level of 0.01 (" << 0.02 * mel << "), " << farthest(free)
+            << " without a bound" << std::endl;
   CHECK(farthest(bounded) <= bound * (1 + 1e-9));
+  CHECK(farthest(low) <= 0.02 * mel * (1 + 1e-9));
   CHECK(farthest(free) > 2 * bound);
   for(const MDI::Vec3& p : bounded)
     CHECK(p.z == 0);
-  // the public call does the same
+  // the public call measures the noise level (0 here: the annulus is flat), as the internal one
+  // does when it is not given, and nothing moves
+  u.noise_level = -1;
+  u.tangential_bound = u.sweep_bound = -1;
+  std::vector<MDI::Vec3> measured = fm.points;
+  CHECK(MDI::update_vertices(fm, up, u, measured, MDI::Progress{}));
+  CHECK(farthest(measured) == 0);
   Mesh repaired = grid;
   auto normal = [&](Mesh& m) {
     return m.add_property_map<Mesh::Face_index, Vector>("f:up", Vector(0, 0, side)).first;
   };
   CHECK(MD::update_vertex_positions(repaired, normal(repaired)));
   for(auto v : vertices(repaired))
-    CHECK(repaired.point(v) == Point(bounded[fm.vertex(v.idx())].x, bounded[fm.vertex(v.idx())].y, 0));
+    CHECK(repaired.point(v) == Point(measured[fm.vertex(v.idx())].x, measured[fm.vertex(v.idx())].y, 0));
 
-  // a vertex pushed through its ring folds its faces, and is unfolded
+  // a vertex pushed through its ring folds its faces, and is unfolded, the bound of noise level 0
+  // notwithstanding
   Mesh pushed = grid;
   const Mesh::Vertex_index p(20 * 64), q(21 * 64); // rings 20 and 21, on the x axis
   pushed.point(p) = Point(1.05 * pushed.point(q).x(), pushed.point(p).y(), 0);
@@ -2185,6 +2217,47 @@ TEST_CASE(uneven_faces_bound_the_tangential_steps)
   std::cout << "  annulus, a vertex pushed through its ring: " << folded
             << " folded faces, " << MD::count_folded_faces(pushed) << " after the update" << std::endl;
   CHECK(MD::count_folded_faces(pushed) == 0);
+
+  // a clean plane, jittered (faces of even size): the defaults with the repair keep it as it is,
+  // where the umbrella step alone would even it out
+  Mesh plane;
+  {
+    const int n = 40;
+    std::vector<Mesh::Vertex_index> w;
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j)
+      {
+        const bool inner = i > 0 && j > 0 && i + 1 < n && j + 1 < n;
+        w.push_back(plane.add_vertex(
+          Point(i + (inner ? jitter(random) : 0.0), j + (inner ? jitter(random) : 0.0), 0)));
+      }
+    for(int i = 0; i + 1 < n; ++i)
+      for(int j = 0; j + 1 < n; ++j)
+      {
+        plane.add_face(w[i * n + j], w[(i + 1) * n + j], w[(i + 1) * n + j + 1]);
+        plane.add_face(w[i * n + j], w[(i + 1) * n + j + 1], w[i * n + j + 1]);
+      }
+  }
+  Mesh kept = plane;
+  CHECK(MD::denoise_mesh(kept));
+  double moved = 0;
+  for(auto v : vertices(plane))
+    moved = std::max(moved, std::sqrt(CGAL::squared_distance(plane.point(v), kept.point(v))));
+  const MDI::Flat_mesh fp = flat(plane);
+  MDI::Vertex_update even;
+  even.iterations = 10;
+  even.repair_fold_overs = true;
+  even.tangential_bound = even.sweep_bound = HUGE_VAL;
+  std::vector<MDI::Vec3> evened = fp.points;
+  CHECK(MDI::update_vertices(fp, std::vector<MDI::Vec3>(fp.number_of_faces(), MDI::Vec3{0, 0, 1}),
+                             even, evened, MDI::Progress{}));
+  double evening = 0;
+  for(std::size_t v = 0; v < evened.size(); ++v)
+    evening = std::max(evening, std::sqrt(squared_length(evened[v] - fp.points[v])));
+  std::cout << "  clean jittered plane: farthest move " << moved << " with the defaults, " << evening
+            << " with the umbrella step unbounded" << std::endl;
+  CHECK(moved <= 1e-12);
+  CHECK(evening > 0.05);
   return 0;
 }
 

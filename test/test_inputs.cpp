@@ -501,9 +501,12 @@ TEST_CASE(holes_components_seams_and_pinched_vertices)
 
   for(const MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
   {
-    // every parameter given: the automatic ones are chosen per mesh, from its own noise level
+    // every parameter given: the automatic ones are chosen per mesh, from its own noise level;
+    // and without the fold-over repair, whose bounds are from the whole mesh's noise level and
+    // mean edge length too (with it, the holed base came out 1.7e-5 of the extent from itself
+    // alone)
     const auto np = params::sigma_s(0.35).sigma_c(sigma_c).scheme(scheme).number_of_iterations(5)
-                      .lambda(0.01);
+                      .lambda(0.01).repair_fold_overs(false);
     Mesh w = whole, c = copy_alone, h = holed_alone;
     MD::denoise_mesh(w, np);
     MD::denoise_mesh(c, np);
@@ -514,8 +517,7 @@ TEST_CASE(holes_components_seams_and_pinched_vertices)
     // there, so sums run in another order, and the range weights amplify the difference over the
     // iterations: measured 2.3e-9 and 8.9e-9 of the extent (copy, holed base). The global solve
     // stops at a residual relative to the whole system, so it agrees to the solver's tolerance
-    // only, and the fold-over repair's free directions (a high power of the normals' frame)
-    // enlarge that difference: measured 3.8e-6 of the extent without the repair, 2.6e-5 with it
+    // only: measured 3.8e-6 of the extent
     const double tolerance = scheme == MD::Scheme::local ? 1e-7 : 1e-4;
     double copy_diff = 0, holed_diff = 0, border_move = 0, small_move = 0;
     const std::size_t holed_n = holed.points.size(), base_n = base.points.size();

@@ -54,8 +54,18 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
   }
   // the faces that bridge a gap (gap_faces), found once on the input for every round
   const Gap_faces gaps = s.repair_fold_overs ? gap_faces(p.mesh, p.mesh.points) : Gap_faces();
-  // and the bound on the tangential steps of each round's vertex update (tangential_bound)
-  const double tangential = s.repair_fold_overs ? tangential_bound(p.mesh, p.mesh.points) : HUGE_VAL;
+  // and the repair's bounds (repair_bounds), from the input and its noise level, the tangential
+  // one on the steps summed over every round (`drift`)
+  Repair_bounds bounds;
+  std::vector<Vec3> drift;
+  if(s.repair_fold_overs)
+  {
+    if(p.noise.level < 0)
+      p.noise = estimate_noise(p.mesh, exec);
+    bounds = repair_bounds(p.mesh, p.mesh.points, p.noise.level);
+    if(rounds > 1 && bounds.tangential < HUGE_VAL)
+      drift.assign(x.size(), Vec3{});
+  }
   const double normal_share = local ? 0.5 : 0.0, round_share = progress.scale / double(rounds);
   for(unsigned r = 0; r < rounds; ++r)
   {
@@ -114,7 +124,11 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
     Vertex_update update = s.vertex_update(&p.mesh.points);
     update.sweep_folds = r + 1 == rounds; // the fold sweep after the last round only
     update.gaps = &gaps;
-    update.tangential_bound = tangential;
+    update.noise_level = p.noise.level;
+    update.tangential_bound = bounds.tangential;
+    update.sweep_bound = bounds.sweep;
+    if(!drift.empty())
+      update.drift = &drift;
     if(!update_vertices(p.mesh, normals, update, x, vertex_progress, exec, &origin))
       return false;
   }

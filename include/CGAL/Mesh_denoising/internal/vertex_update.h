@@ -10,6 +10,7 @@
 #include <CGAL/Mesh_denoising/parameters.h>
 #include <CGAL/Mesh_denoising/internal/Flat_mesh.h>
 #include <CGAL/Mesh_denoising/internal/neighborhoods.h>
+#include <CGAL/Mesh_denoising/internal/noise_level.h>
 
 #include <algorithm>
 #include <array>
@@ -130,16 +131,39 @@ inline Gap_faces gap_faces(const Flat_mesh& m, const std::vector<Vec3>& x)
 // umbrella step evens the faces out: the vertices slide along the surface towards the large
 // faces, far beyond the noise, and E_v rises (cylinder-refined gaussian-0.1 with Scheme II: 1.061
 // times E_v without the repair, over ten draws of the noise). So on such a mesh the tangential
-// steps of a vertex are bounded, summed over a call of update_vertices_once, to
+// steps of a vertex are bounded, summed over a denoising (or a call of update_vertices), to
 // uneven_tangential_bound mean edge lengths, except at a vertex with a face folded against its
-// target, which unfolds as anywhere else (then 0.991; doc/results.md, "Fold-overs").
+// target, which unfolds as anywhere else (then 0.991; doc/results.md, "Fold-overs"). The noise
+// bounds the same sum too (repair_bounds), over a whole denoising.
 constexpr double uneven_faces_ratio = 4.0, uneven_faces_share = 0.5;
 constexpr double uneven_tangential_bound = 0.1;
 
-// The bound on the summed tangential steps of a vertex on m at the positions x: HUGE_VAL unless
-// its faces are uneven (above), in the units of x.
-inline double tangential_bound(const Flat_mesh& m, const std::vector<Vec3>& x)
+// The noise bounds the repair: where no face around a vertex is folded against its target, the
+// noise displaced it by about the noise level nu (estimate_noise, in mean edge lengths) along the
+// surface as well as across it, and moving it back is undoing noise; moving it farther is
+// remeshing. On a mesh whose faces are not where the umbrella step's equilibrium puts them (any
+// mesh but an isotropic remesh), that slides the vertices over the input's own creases and
+// kinks: on the clean sharp-sphere the defaults moved the vertices 0.19 mean edge lengths along
+// the surface and came out at 1.55 times the E_v of the same run without the repair, and with
+// noise of 0.1 mean edge lengths at 1.030 (Scheme II). So a vertex's tangential steps sum, over a
+// whole denoising, to at most noise_tangential_factor nu mean edge lengths (but where it unfolds
+// a face), and the fold sweep moves no vertex farther than noise_sweep_factor nu mean edge lengths
+// from where the iterations left it (a sweep on the clean sharp-sphere otherwise flattens its
+// thin fins, which the fold test reads as folded). Then: clean sharp-sphere 0.95, with noise
+// 1.011; measured with the alternatives in doc/results.md, "Fold-overs".
+constexpr double noise_tangential_factor = 2.0, noise_sweep_factor = 1.5;
+
+// The bounds of the repair on m, from the positions x of the input and its noise level nu (in
+// mean edge lengths; a negative nu: no noise bounds), in the units of x; HUGE_VAL: none.
+struct Repair_bounds
 {
+  double tangential = HUGE_VAL; // on a vertex's tangential steps summed (but where it unfolds)
+  double sweep = HUGE_VAL;      // on a vertex's move in the fold sweep
+};
+
+inline Repair_bounds repair_bounds(const Flat_mesh& m, const std::vector<Vec3>& x, double nu)
+{
+  Repair_bounds b;
   const std::size_t nf = m.number_of_faces();
   auto area = [&](std::size_t f) { return 0.5 * std::sqrt(squared_length(area_normal(m, x, f))); };
   double edges = 0, total = 0;
@@ -152,8 +176,14 @@ inline double tangential_bound(const Flat_mesh& m, const std::vector<Vec3>& x)
     total += area(f);
   }
   if(nf == 0 || !(total > 0))
-    return HUGE_VAL;
+    return b;
   const double mel = edges / (3.0 * double(nf));
+  if(nu >= 0)
+  {
+    b.tangential = noise_tangential_factor * nu * mel;
+    b.sweep = noise_sweep_factor * nu * mel;
+  }
+  // faces uneven by design (uneven_faces_ratio)
   const double large = uneven_faces_ratio * std::sqrt(3.0) / 4.0 * mel * mel;
   double wide = 0; // the areas again, rather than a buffer of them (a fresh page costs a fault)
   for(std::size_t f = 0; f < nf; ++f)
@@ -162,7 +192,9 @@ inline double tangential_bound(const Flat_mesh& m, const std::vector<Vec3>& x)
     if(a > large)
       wide += a;
   }
-  return wide >= uneven_faces_share * total ? uneven_tangential_bound * mel : HUGE_VAL;
+  if(wide >= uneven_faces_share * total)
+    b.tangential = std::min(b.tangential, uneven_tangential_bound * mel);
+  return b;
 }
 
 // What a call of update_vertices does besides the iterations of Sun et al.
@@ -180,10 +212,22 @@ struct Vertex_update
   // with repair_fold_overs: the faces that bridge a gap (gap_faces); nullptr: found by the call,
   // at `input` (or at x where no input is given)
   const Gap_faces* gaps = nullptr;
-  // with repair_fold_overs: the bound on a vertex's tangential steps summed over a call of
-  // update_vertices_once (tangential_bound; HUGE_VAL: none); negative: update_vertices measures
-  // it at `input` (or at x where no input is given), and the fold sweep has none
-  double tangential_bound = -1;
+  // with repair_fold_overs: the input's noise level nu in mean edge lengths (estimate_noise),
+  // for the bounds (repair_bounds); negative: update_vertices measures it on m where it measures
+  // the bounds
+  double noise_level = -1;
+  // with repair_fold_overs: the bound on a vertex's tangential steps summed, over the calls that
+  // share `drift` (or over a call of update_vertices_once), but where it unfolds a face; and the
+  // bound on a vertex's move in the fold sweep (Repair_bounds; HUGE_VAL: none); negative:
+  // update_vertices measures them at `input` (or at x where no input is given)
+  double tangential_bound = -1, sweep_bound = -1;
+  // with a tangential bound: each vertex's tangential steps summed so far, kept from call to
+  // call (one entry per vertex); nullptr: from zero in each call of update_vertices_once
+  std::vector<Vec3>* drift = nullptr;
+  // no vertex v ends farther than (*anchor_bound)[v] from its position in `anchor` (the fold
+  // sweep's bound; HUGE_VAL: none), as far as maximum_displacement allows, which comes first
+  const std::vector<Vec3>* anchor = nullptr;
+  const std::vector<double>* anchor_bound = nullptr;
 };
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
@@ -328,19 +372,18 @@ inline bool folded_around(const Flat_mesh& m, const std::vector<Tangential_face>
 
 // The tangential step dt of a vertex whose earlier ones sum to `drift`, shortened so that the sum
 // stays within `bound` (or within its length so far, where an unfolding took it beyond), unless
-// the vertex unfolds a face (`unfolds`: then it is whole); `drift` takes the step.
-inline Vec3 within_drift(Vec3& drift, Vec3 dt, double bound, bool unfolds)
+// the vertex unfolds a face (`unfolds()`, asked only where the step would go beyond: then it is
+// whole); `drift` takes the step.
+template <typename Unfolds>
+inline Vec3 within_drift(Vec3& drift, Vec3 dt, double bound, const Unfolds& unfolds)
 {
-  if(!unfolds)
+  const double d2 = squared_length(drift);
+  const double limit2 = std::max(bound * bound, d2);
+  if(squared_length(drift + dt) > limit2 && !unfolds())
   {
-    const double d2 = squared_length(drift);
-    const double limit2 = std::max(bound * bound, d2);
-    if(squared_length(drift + dt) > limit2)
-    {
-      // the t in [0, 1] with |drift + t dt| = the limit
-      const double a = squared_length(dt), b = dot(drift, dt);
-      dt = ((-b + std::sqrt(std::max(0.0, b * b - a * (d2 - limit2)))) / a) * dt;
-    }
+    // the t in [0, 1] with |drift + t dt| = the limit
+    const double a = squared_length(dt), b = dot(drift, dt);
+    dt = ((-b + std::sqrt(std::max(0.0, b * b - a * (d2 - limit2)))) / a) * dt;
   }
   drift += dt;
   return dt;
@@ -376,7 +419,8 @@ constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-
 // none at a corner. So it does not move the surface where the normals define it, and features
 // stay put. On the caller's creases, the tangential step is along the crease line, and none at
 // a junction, whatever the crease motion. The step is cut where it would fold a face (tangential_fraction),
-// and on a mesh of uneven faces bounded in sum (u.tangential_bound, within_drift).
+// and bounded in sum, by the noise and on a mesh of uneven faces (u.tangential_bound,
+// within_drift, repair_bounds).
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
@@ -403,6 +447,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   const bool bounded = u.maximum_displacement < HUGE_VAL;
   const std::vector<Vec3> start = bounded && !u.input ? x : std::vector<Vec3>();
   const std::vector<Vec3>& input = u.input ? *u.input : start;
+  const bool anchored = u.anchor && u.anchor_bound;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
   // the faces that bridge a gap, whose centroids the umbrella step leaves out (gap_faces)
   Gap_faces own_gaps;
@@ -448,9 +493,11 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   std::vector<Tangential_face> tf; // with the tangential term
   // with a bound on the tangential steps: each vertex's sum of them in this call
   const bool tangential_bounded = tangential && u.tangential_bound >= 0 && u.tangential_bound < HUGE_VAL;
-  std::vector<Vec3> drift;
-  if(tangential_bounded)
-    drift.assign(nv, Vec3{});
+  std::vector<Vec3> own_drift;
+  const bool shared_drift = tangential_bounded && u.drift && u.drift->size() == nv;
+  if(tangential_bounded && !shared_drift)
+    own_drift.assign(nv, Vec3{});
+  std::vector<Vec3>& drift = shared_drift ? *u.drift : own_drift;
   const Index incidences = Index(m.vertex_faces.items.size()); // for the prefetches
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
   // of each iteration that projects on it (zero for a vertex on no crease line)
@@ -474,9 +521,12 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
                 a[6] * s.y - (a[1] * p.x + a[3] * p.y + a[4] * p.z),
                 a[6] * s.z - (a[2] * p.x + a[4] * p.y + a[5] * p.z)};
   };
-  // Vertex v's position after the step d, within the bound.
+  // Vertex v's position after the step d, within the bounds (the anchor's, then the caller's,
+  // which is kept where the two disagree).
   auto moved = [&](std::size_t v, const Vec3& d) {
     Vec3 y = x[v] + d;
+    if(anchored)
+      keep_within(y, (*u.anchor)[v], (*u.anchor_bound)[v]);
     if(bounded)
       keep_within(y, input[v], u.maximum_displacement);
     return y;
@@ -601,7 +651,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             if(!(squared_length(dt) <= tangential_margin * tangential_margin * lowest))
               dt = tangential_fraction(m, normals, x, corner, tf, Index(v), dt) * dt;
             if(tangential_bounded)
-              dt = within_drift(drift[v], dt, u.tangential_bound, folded_around(m, tf, Index(v)));
+              dt = within_drift(drift[v], dt, u.tangential_bound,
+                                [&] { return folded_around(m, tf, Index(v)); });
             d += dt;
           }
           step[v] = u.prevent_inversions ? d : moved(v, d);
@@ -658,6 +709,26 @@ inline bool folded_face(const Flat_mesh& m, const std::vector<Vec3>& area, std::
       mean += area[g];
   }
   return dot(mean, area[f]) < 0;
+}
+
+// Whether face f's area normal points away from those of at least two of the faces across its
+// edges (from all of them where it has fewer): a fold beyond doubt, where folded_face may also
+// read a thin fin whose face across the fin's edge outweighs the two on its side (the clean
+// sharp-sphere has 69 faces of that kind). The fold sweep's noise bound spares the vertices of
+// such faces.
+inline bool folded_against_most(const Flat_mesh& m, const std::vector<Vec3>& area, std::size_t f)
+{
+  int against = 0, across = 0;
+  for(int k : edge_order)
+  {
+    const Index g = face_across(m, f, k);
+    if(g != no_face && g != many_faces)
+    {
+      ++across;
+      against += dot(area[g], area[f]) < 0 ? 1 : 0;
+    }
+  }
+  return against >= std::min(2, across);
 }
 
 // Whether the area normals of v's faces lie within 44 degrees of their sum, so that any two of
@@ -820,6 +891,11 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
   std::vector<char> moves(nv, 0), flat(nv, 0);
   std::vector<Index> at(nv, no_vertex), moving, known;
   std::vector<char> seen(nf, 0); // scratch of faces_around
+  // with a bound on the sweep's moves: per vertex, its slot in `anchor` (no_vertex: it has not
+  // moved yet), and there its position before the sweep
+  const bool anchored = u.sweep_bound >= 0 && u.sweep_bound < HUGE_VAL && !list.empty();
+  std::vector<Index> slot(anchored ? nv : 0, no_vertex);
+  std::vector<Vec3> anchor;
   for(unsigned sweep = 0; sweep < fold_sweeps && !list.empty(); ++sweep)
   {
     // the moving vertices: those of the folded faces and of the faces around them
@@ -862,6 +938,32 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
     }
     Vertex_update v = u;
     v.iterations = sweep_iterations;
+    v.tangential_bound = HUGE_VAL; // the sweep only unfolds, within its own bound
+    v.drift = nullptr;
+    // with the bound: where the neighbourhood's vertices were before the sweep, and their bounds
+    std::vector<Vec3> from;
+    std::vector<double> within;
+    if(anchored)
+    {
+      from.resize(n.vertex.size());
+      within.assign(n.vertex.size(), u.sweep_bound);
+      for(std::size_t i = 0; i < n.vertex.size(); ++i)
+      {
+        Index& k = slot[n.vertex[i]];
+        if(k == no_vertex)
+        {
+          k = Index(anchor.size());
+          anchor.push_back(x[n.vertex[i]]);
+        }
+        from[i] = anchor[k];
+      }
+      for(std::size_t i = 0; i < n.face.size(); ++i)
+        if(folded[n.face[i]] && folded_against_most(m, area, n.face[i]))
+          for(Index w : n.mesh.faces[i])
+            within[w] = HUGE_VAL;
+      v.anchor = &from;
+      v.anchor_bound = &within;
+    }
     // the faces that bridge a gap, in the neighbourhood's numbering: the sweep's umbrella steps
     // leave their centroids out too (without that, on bunny-scan-bun000 a vertex of one was drawn
     // 15 mean edge lengths along its sliver, against at most 4 for any vertex in the update alone)
@@ -939,9 +1041,16 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
     return true;
   const Vec3 o = origin ? *origin : bounding_box_center(x);
   Vertex_update v = u;
-  // the bound on the tangential steps of a mesh of uneven faces, from the input
-  if(u.repair_fold_overs && u.tangential_bound < 0)
-    v.tangential_bound = tangential_bound(m, u.input ? *u.input : x);
+  // the repair's bounds (repair_bounds), from the input and its noise level
+  if(u.repair_fold_overs && (u.tangential_bound < 0 || u.sweep_bound < 0))
+  {
+    const double nu = u.noise_level >= 0 ? u.noise_level : estimate_noise(m, exec).level;
+    const Repair_bounds b = repair_bounds(m, u.input ? *u.input : x, nu);
+    if(u.tangential_bound < 0)
+      v.tangential_bound = b.tangential;
+    if(u.sweep_bound < 0)
+      v.sweep_bound = b.sweep;
+  }
   // the sweep unfolds faces, which prevent_face_inversions forbids: not with the guard
   if(!(u.repair_fold_overs && u.sweep_folds) || u.prevent_inversions)
     return update_vertices_once(m, normals, v, x, progress, exec, &o);
@@ -960,7 +1069,6 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   std::vector<Vec3> area; // the iterations' g, reused by the sweep
   if(!update_vertices_once(m, normals, v, x, progress, exec, &o, &area))
     return false;
-  v.tangential_bound = HUGE_VAL; // the sweep only unfolds
   sweep_folds(m, normals, v, x, exec, o, area);
   return true;
 }
