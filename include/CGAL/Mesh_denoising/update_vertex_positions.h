@@ -41,7 +41,16 @@ namespace Mesh_denoising {
   edge length, as on a locally refined part), the tangential steps of a vertex sum to at most
   0.1 mean edge lengths over the call, except at a vertex with a face folded against its target:
   the step would even the faces out otherwise, sliding the vertices along the surface far beyond
-  the noise.
+  the noise. On any mesh they sum to at most twice the noise level of `tm` as the call finds it
+  (`estimate_noise_level()`, in mean edge lengths), again except to unfold a face: the noise
+  moved the vertices about that far along the surface, and moving them farther would remesh it,
+  sliding them over its own facets and creases; a clean mesh stays where it is. After the
+  iterations, up to 3 sweeps give each face still folded the area-weighted mean of the target
+  normals across its edges and run 4 more iterations that move only the vertices around such
+  faces, each at most 1.5 times the noise level from where the iterations left it, unless it is
+  a vertex of a face folded against two of the faces across its edges (a thin fin can read as
+  folded against its one large neighbour, and stays). `denoise_mesh()` does the same, with the
+  sums over all its rounds.
 
   \tparam TriangleMesh a model of `FaceListGraph`
   \tparam FaceNormalMap a model of `ReadablePropertyMap` from `face_descriptor` to a vector type

@@ -148,9 +148,11 @@ constexpr double uneven_tangential_bound = 0.1;
 // noise of 0.1 mean edge lengths at 1.030 (Scheme II). So a vertex's tangential steps sum, over a
 // whole denoising, to at most noise_tangential_factor nu mean edge lengths (but where it unfolds
 // a face), and the fold sweep moves no vertex farther than noise_sweep_factor nu mean edge lengths
-// from where the iterations left it (a sweep on the clean sharp-sphere otherwise flattens its
-// thin fins, which the fold test reads as folded). Then: clean sharp-sphere 0.95, with noise
-// 1.011; measured with the alternatives in doc/results.md, "Fold-overs".
+// from where the iterations left it, but the vertices of faces folded beyond doubt
+// (folded_against_most): a sweep on the clean sharp-sphere otherwise flattens its thin fins,
+// which the fold test reads as folded. Then: clean sharp-sphere 0.945, with noise 1.011
+// (benchmark/repair_effect); measured with the alternatives in doc/reference.md, "Bounded by the
+// noise", and on the benchmark in doc/results.md, "Fold-overs".
 constexpr double noise_tangential_factor = 2.0, noise_sweep_factor = 1.5;
 
 // The bounds of the repair on m, from the positions x of the input and its noise level nu (in
