@@ -18,6 +18,7 @@
 // a third: the defaults with repair_fold_overs(false) (setting "defaults-keep-fold-overs").
 // DIR/grid.csv gets every grid point.
 #include "baselines.h"
+#include "noise_kinds.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -377,23 +378,7 @@ int main(int argc, char** argv)
     c.clean = read_mesh(clean);
     c.model = std::filesystem::path(clean).stem().string();
     // the noisy mesh of one seed
-    auto add = [&](Mesh& m, unsigned long s) {
-      if(noise_kind == "gaussian")
-        MD::add_noise(m, MD::Noise::gaussian, level, s);
-      else if(noise_kind == "impulsive")
-        MD::add_noise(m, MD::Noise::impulsive, level, s, 0.1);
-      else if(noise_kind == "normal")
-        MD::add_noise(m, MD::Noise::gaussian_normal, level, s);
-      else if(noise_kind == "mixed")
-      {
-        // Gaussian noise of half the level in random directions, then impulses of the level
-        // along the normals on a tenth of the vertices
-        MD::add_noise(m, MD::Noise::gaussian, 0.5 * level, s);
-        MD::add_noise(m, MD::Noise::impulsive, level, s + 1000, 0.1);
-      }
-      else
-        throw std::runtime_error("unknown noise " + noise_kind);
-    };
+    auto add = [&](Mesh& m, unsigned long s) { add_benchmark_noise(m, noise_kind, level, s); };
     if(!noisy.empty())
     {
       c.noisy = read_mesh(noisy);

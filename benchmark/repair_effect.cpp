@@ -21,9 +21,10 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
-#include <CGAL/Mesh_denoising/add_noise.h>
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
 #include <CGAL/Mesh_denoising/metrics.h>
+
+#include "noise_kinds.h"
 
 #include <cmath>
 #include <cstdio>
@@ -123,22 +124,7 @@ int main(int argc, char** argv)
     if(!noisy_file.empty())
       noisy = read(noisy_file);
     else if(level > 0)
-    {
-      // as the accuracy benchmark draws them
-      if(kind == "gaussian")
-        MD::add_noise(noisy, MD::Noise::gaussian, level, seed);
-      else if(kind == "impulsive")
-        MD::add_noise(noisy, MD::Noise::impulsive, level, seed, 0.1);
-      else if(kind == "normal")
-        MD::add_noise(noisy, MD::Noise::gaussian_normal, level, seed);
-      else if(kind == "mixed")
-      {
-        MD::add_noise(noisy, MD::Noise::gaussian, 0.5 * level, seed);
-        MD::add_noise(noisy, MD::Noise::impulsive, level, seed + 1000, 0.1);
-      }
-      else
-        throw std::runtime_error("repair_effect: unknown noise " + kind);
-    }
+      add_benchmark_noise(noisy, kind, level, seed); // as the accuracy benchmark draws it
     const double mel = MD::mean_edge_length(clean);
     const bool same = noisy_file.empty(); // the clean mesh's vertices, in its order
     const MD::Ground_truth<Kernel, Mesh> truth(clean);
