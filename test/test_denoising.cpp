@@ -2149,11 +2149,7 @@ TEST_CASE(the_repair_bounds_the_tangential_steps)
     return MDI::read_problem(m, MDI::Settings(), params::default_values(), false).mesh;
   };
   const MDI::Flat_mesh fm = flat(grid);
-  double mel = 0; // as the repair measures it: each face's three edges
-  for(const auto& t : fm.faces)
-    for(int k = 0; k < 3; ++k)
-      mel += std::sqrt(squared_length(fm.points[t[k]] - fm.points[t[(k + 1) % 3]]));
-  mel /= 3.0 * double(fm.number_of_faces());
+  const double mel = MDI::mean_edge_length(fm, fm.points); // as the repair measures it
   // uneven: 0.1 mean edge lengths where the noise allows more (a level of 1: 2)
   const double bound = MDI::repair_bounds(fm, fm.points, 1.0).tangential;
   CHECK(std::abs(bound - 0.1 * mel) < 1e-9 * mel);

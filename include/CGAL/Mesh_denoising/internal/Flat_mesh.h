@@ -391,6 +391,17 @@ inline Vec3 area_normal(const Flat_mesh& m, const std::vector<Vec3>& x, std::siz
   return cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]);
 }
 
+// The mean edge length of m at the positions x, each face's three edges counted (an inner edge
+// twice); 0 for a mesh without faces.
+inline double mean_edge_length(const Flat_mesh& m, const std::vector<Vec3>& x)
+{
+  double sum = 0;
+  for(const auto& t : m.faces)
+    for(int k = 0; k < 3; ++k)
+      sum += std::sqrt(squared_length(x[t[k]] - x[t[(k + 1) % 3]]));
+  return m.faces.empty() ? 0.0 : sum / double(3 * m.faces.size());
+}
+
 inline Face_geometry face_geometry(const Flat_mesh& m, const std::vector<Vec3>& x, std::size_t f)
 {
   const Vec3& a = x[m.faces[f][0]];

@@ -149,11 +149,7 @@ inline Noise_estimate estimate_noise(const Flat_mesh& m, const Execution& exec =
   const std::size_t nv = m.number_of_vertices();
   if(nv == 0 || m.number_of_faces() == 0)
     return e;
-  double edge_sum = 0;
-  for(const auto& t : m.faces)
-    for(int k = 0; k < 3; ++k)
-      edge_sum += std::sqrt(squared_length(m.points[t[k]] - m.points[t[(k + 1) % 3]]));
-  const double mel = edge_sum / double(3 * m.number_of_faces());
+  const double mel = mean_edge_length(m, m.points);
   if(!(mel > 0) || !std::isfinite(1.0 / mel))
     return e;
   const std::size_t count = std::min(nv, std::max<std::size_t>(samples, 1));

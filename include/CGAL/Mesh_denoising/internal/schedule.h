@@ -124,7 +124,6 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
     Vertex_update update = s.vertex_update(&p.mesh.points);
     update.sweep_folds = r + 1 == rounds; // the fold sweep after the last round only
     update.gaps = &gaps;
-    update.noise_level = p.noise.level;
     update.tangential_bound = bounds.tangential;
     update.sweep_bound = bounds.sweep;
     if(!drift.empty())

@@ -168,18 +168,12 @@ inline Repair_bounds repair_bounds(const Flat_mesh& m, const std::vector<Vec3>& 
   Repair_bounds b;
   const std::size_t nf = m.number_of_faces();
   auto area = [&](std::size_t f) { return 0.5 * std::sqrt(squared_length(area_normal(m, x, f))); };
-  double edges = 0, total = 0;
+  double total = 0;
   for(std::size_t f = 0; f < nf; ++f)
-  {
-    const auto& t = m.faces[f];
-    edges += std::sqrt(squared_length(x[t[1]] - x[t[0]])) +
-             std::sqrt(squared_length(x[t[2]] - x[t[1]])) +
-             std::sqrt(squared_length(x[t[0]] - x[t[2]]));
     total += area(f);
-  }
   if(nf == 0 || !(total > 0))
     return b;
-  const double mel = edges / (3.0 * double(nf));
+  const double mel = mean_edge_length(m, x);
   if(nu >= 0)
   {
     b.tangential = noise_tangential_factor * nu * mel;
