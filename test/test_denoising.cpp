@@ -507,6 +507,36 @@ TEST_CASE(extreme_widths)
   return 0;
 }
 
+// A vertex far out of its mesh's scale: the products of four lengths that the fold-over repair
+// forms (a drift against its bound, a face's squared heights) leave the range of a double, and
+// must not turn into NaN or infinity. A tetrahedron of unit edges but one vertex 1e100 away, and
+// a 4 x 4 grid with one vertex lifted 1e154, in every scheme with and without guidance.
+TEST_CASE(a_vertex_far_out_stays_finite)
+{
+  Mesh tetrahedron;
+  {
+    const auto a = tetrahedron.add_vertex(Point(0, 0, 0)), b = tetrahedron.add_vertex(Point(1, 0, 0));
+    const auto c = tetrahedron.add_vertex(Point(0, 1, 1e100)), d = tetrahedron.add_vertex(Point(0, 0, 1));
+    tetrahedron.add_face(a, c, b);
+    tetrahedron.add_face(a, b, d);
+    tetrahedron.add_face(b, c, d);
+    tetrahedron.add_face(a, d, c);
+  }
+  Mesh grid;
+  CGAL::make_grid(3, 3, grid, true);
+  const auto lifted = *std::next(vertices(grid).begin(), 6);
+  grid.point(lifted) = Point(grid.point(lifted).x(), grid.point(lifted).y(), 1e154);
+  for(const Mesh* input : {&tetrahedron, &grid})
+    for(MD::Guidance guidance : {MD::Guidance::none, MD::Guidance::patch})
+      for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+      {
+        Mesh r = *input;
+        CHECK(MD::denoise_mesh(r, params::scheme(scheme).guidance(guidance)));
+        CHECK(all_finite(r));
+      }
+  return 0;
+}
+
 TEST_CASE(inversion_guard)
 {
   // target normals drawn at random make the plain update invert faces; the guard must not

@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -331,6 +332,18 @@ struct Tangential_face
   std::array<float, 3> height;
 };
 
+// A corner's squared height f0^2 / |e|^2 for a record, in single precision: +inf marks a folded
+// face (folded_around), so a height beyond the float range is the largest float, and one that is
+// not a number (an input far beyond the unit scale, whose squares overflow) is 0, which leaves the
+// exact test of tangential_fraction to that corner.
+inline float squared_height(double f0, const Vec3& e)
+{
+  const double h = f0 * f0 / squared_length(e);
+  if(h < double(std::numeric_limits<float>::max()))
+    return float(h);
+  return h >= double(std::numeric_limits<float>::max()) ? std::numeric_limits<float>::max() : 0.0f;
+}
+
 inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& normals,
                                   const std::vector<Vec3>& x,
                                   const std::vector<unsigned char>& corner,
@@ -377,9 +390,17 @@ inline Vec3 within_drift(Vec3& drift, Vec3 dt, double bound, const Unfolds& unfo
   const double limit2 = std::max(bound * bound, d2);
   if(squared_length(drift + dt) > limit2 && !unfolds())
   {
-    // the t in [0, 1] with |drift + t dt| = the limit
-    const double a = squared_length(dt), b = dot(drift, dt);
-    dt = ((-b + std::sqrt(std::max(0.0, b * b - a * (d2 - limit2)))) / a) * dt;
+    // the t in [0, 1] with |drift + t dt| = the limit: the larger root of a t^2 + 2 b t + c, in
+    // units of the longer of drift and dt (the products of four lengths overflow beyond 1e77
+    // otherwise), and in the form that does not cancel
+    const double s = std::sqrt(std::max(squared_length(dt), d2));
+    const Vec3 p = (1.0 / s) * drift, q = (1.0 / s) * dt;
+    const double a = squared_length(q), b = dot(p, q), c = squared_length(p) - limit2 / (s * s);
+    const double r = std::sqrt(std::max(0.0, b * b - a * c));
+    double t = b > 0 ? -c / (b + r) : (r - b) / a;
+    if(!(t >= 0))
+      t = 0;
+    dt = std::min(t, 1.0) * dt;
   }
   drift += dt;
   return dt;
@@ -574,8 +595,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
           Tangential_face& r = tf[f];
           r.c = cf;
           if(f0 > 0)
-            r.height = {float(f0 * f0 / squared_length(e1)), float(f0 * f0 / squared_length(e2)),
-                        float(f0 * f0 / squared_length(e0))};
+            r.height = {squared_height(f0, e1), squared_height(f0, e2), squared_height(f0, e0)};
           else
             r.height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
         }
