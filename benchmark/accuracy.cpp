@@ -15,7 +15,9 @@
 //
 // DIR/table.csv gets two rows per method: its defaults, and the grid point of least E_v (re-run
 // alone, so that its time is that of one plain run); and, for the three methods of this package,
-// a third: the defaults with repair_fold_overs(false) (setting "defaults-keep-fold-overs").
+// a third: the defaults with repair_fold_overs(false) (setting "defaults-keep-fold-overs"). Each
+// case has two rows more: the noisy input (setting "input") and the ground truth scored as an
+// output (setting "truth"; E_v and flipped faces 0, its own folded faces).
 // DIR/grid.csv gets every grid point.
 #include "baselines.h"
 #include "noise_kinds.h"
@@ -400,6 +402,10 @@ int main(int argc, char** argv)
 
     const Scores input = score(c, c.noisy, 0.0, true);
     write_table_row(out, c, Config{"(noisy input)", "", {}}, "input", input);
+    // the clean mesh scored as an output: its folded faces are those the fold test finds in the
+    // shape itself (thin fins, a kink between two slivers), which a result that matched the
+    // ground truth would keep
+    write_table_row(out, c, Config{"(ground truth)", "", {}}, "truth", score(c, c.clean, 0.0, false));
 
     const auto t_all = Clock::now();
     std::vector<Method> methods{scheme_one(quick, c.noisy), scheme_two(quick), guided(quick, c.noisy)};
