@@ -1159,6 +1159,24 @@ TEST_CASE(fold_over_is_unfolded)
       CHECK(a < b);
       CHECK(all_finite(with));
     }
+
+  // A sliver folded across one of fandisk's creases, its corners on the crease: the directions
+  // its targets leave free are the crease line, along which it cannot unfold, and the sweep moves
+  // its vertices in the plane of their targets (shipped fandisk, Gaussian noise of 0.2 mean edge
+  // lengths, seed 6, guided: 1 folded face left before, 0 now; E_v 0.9906 of that without the
+  // repair)
+  const Mesh truth = load(shipped + "/fandisk.off");
+  Mesh sliver = truth;
+  MD::add_gaussian_noise(sliver, 0.2, 6);
+  Mesh with = sliver, without = sliver;
+  CHECK(MD::denoise_mesh(with, params::guidance(MD::Guidance::patch)));
+  CHECK(MD::denoise_mesh(without, params::guidance(MD::Guidance::patch).repair_fold_overs(false)));
+  const double ev_with = MD::vertex_error<Kernel>(with, truth), ev_without = MD::vertex_error<Kernel>(without, truth);
+  std::cout << "  fandisk gaussian-0.2 seed 6, guided: folded " << MD::count_folded_faces(sliver) << " -> "
+            << MD::count_folded_faces(with) << " (" << MD::count_folded_faces(without)
+            << " without the repair), E_v ratio " << ev_with / ev_without << std::endl;
+  CHECK(MD::count_folded_faces(with) == 0);
+  CHECK(ev_with <= ev_without);
   return 0;
 }
 

@@ -225,6 +225,10 @@ struct Vertex_update
   // sweep's bound; HUGE_VAL: none), as far as maximum_displacement allows, which comes first
   const std::vector<Vec3>* anchor = nullptr;
   const std::vector<double>* anchor_bound = nullptr;
+  // with repair_fold_overs: per vertex, 1 where the tangential term moves it in the whole plane
+  // normal to the sum of its targets rather than in the directions free_directions leaves (the
+  // fold sweep's, for the vertices of faces folded beyond doubt); nullptr: none
+  const std::vector<char>* in_plane = nullptr;
 };
 
 // Moves x back onto the ball of radius `bound` around `from` where it lies outside.
@@ -275,6 +279,22 @@ inline void free_directions(const std::array<double, 7>* m, std::size_t count,
   }
   for(std::size_t i = 0; i < count; ++i)
     out[i] = {p[0][i], p[1][i], p[2][i], p[3][i], p[4][i], p[5][i]};
+}
+
+// The free directions P = I - n n^T of the plane normal to the sum n of the target normals
+// around v, for a vertex of a face folded beyond doubt (Vertex_update::in_plane): where the
+// targets around it disagree, free_directions leaves it the crease line (or nothing), and a
+// sliver folded across a crease, whose corners all lie on the crease, cannot unfold along it.
+// Where the sum vanishes, `p`.
+inline std::array<double, 6> plane_directions(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                                              std::size_t v, const std::array<double, 6>& p)
+{
+  Vec3 n;
+  for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
+    n += normals[m.vertex_faces.items[k]];
+  if(!normalize(n))
+    return p;
+  return {1 - n.x * n.x, -n.x * n.y, -n.x * n.z, 1 - n.y * n.y, -n.y * n.z, 1 - n.z * n.z};
 }
 
 // The unit tangent of the crease line at v (Flat_mesh::crease_line) at the positions x: the
@@ -499,8 +519,14 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       frame[v] = a;
     }
     if(tangential)
+    {
       for(std::size_t v = begin; v < end; v += free_block)
         free_directions(frame.data() + v, std::min(free_block, end - v), free.data() + v);
+      if(u.in_plane)
+        for(std::size_t v = begin; v < end; ++v)
+          if((*u.in_plane)[v] && frame[v][6] != 0)
+            free[v] = plane_directions(m, normals, v, free[v]);
+    }
   });
   // g is local (so that the compiler knows no store through x moves it) and, with `keep_g`,
   // handed over on success: the fold sweep reuses it for the faces' area normals instead of
@@ -973,13 +999,33 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
         }
         from[i] = anchor[k];
       }
-      for(std::size_t i = 0; i < n.face.size(); ++i)
-        if(folded[n.face[i]] && folded_against_most(m, area, n.face[i]))
-          for(Index w : n.mesh.faces[i])
-            within[w] = HUGE_VAL;
       v.anchor = &from;
       v.anchor_bound = &within;
     }
+    // the vertices of the faces folded beyond doubt (folded_against_most). Where such a face is
+    // folded against its own target as well, they move in the whole plane of their targets
+    // (plane_directions), within the sweep's bound; the others keep their directions and are
+    // free of the bound. Both conditions were measured on the 72 cases of the benchmark
+    // (benchmark/accuracy --grid none): moving every such vertex in the plane, unbounded,
+    // flattened trim-star's thin tips, along which the clean mesh itself has 14 folded faces
+    // (Scheme II on trim-star gaussian-0.1: 1.029 times the E_v without the repair, against
+    // 0.993 with no plane moves); the faces folded against their own target only, unbounded:
+    // 1.001; bounded as well: 0.998, with as many faces unfolded (doc/reference.md, "The fold
+    // sweep").
+    std::vector<char> in_plane(n.vertex.size(), 0);
+    for(std::size_t i = 0; i < n.face.size(); ++i)
+    {
+      const Index f = n.face[i];
+      if(!(folded[f] && folded_against_most(m, area, f)))
+        continue;
+      const bool against_target = !(dot(area[f], normals[f]) > 0);
+      for(Index w : n.mesh.faces[i])
+        if(against_target)
+          in_plane[w] = 1;
+        else if(anchored)
+          within[w] = HUGE_VAL;
+    }
+    v.in_plane = &in_plane;
     // the faces that bridge a gap, in the neighbourhood's numbering: the sweep's umbrella steps
     // leave their centroids out too (without that, on bunny-scan-bun000 a vertex of one was drawn
     // 15 mean edge lengths along its sliver, against at most 4 for any vertex in the update alone)
