@@ -1172,10 +1172,11 @@ TEST_CASE(fold_over_is_unfolded)
   CHECK(MD::denoise_mesh(with, params::guidance(MD::Guidance::patch)));
   CHECK(MD::denoise_mesh(without, params::guidance(MD::Guidance::patch).repair_fold_overs(false)));
   const double ev_with = MD::vertex_error<Kernel>(with, truth), ev_without = MD::vertex_error<Kernel>(without, truth);
+  const std::size_t folded_with = MD::count_folded_faces(with);
   std::cout << "  fandisk gaussian-0.2 seed 6, guided: folded " << MD::count_folded_faces(sliver) << " -> "
-            << MD::count_folded_faces(with) << " (" << MD::count_folded_faces(without)
+            << folded_with << " (" << MD::count_folded_faces(without)
             << " without the repair), E_v ratio " << ev_with / ev_without << std::endl;
-  CHECK(MD::count_folded_faces(with) == 0);
+  CHECK(folded_with == 0);
   CHECK(ev_with <= ev_without);
   return 0;
 }

@@ -150,8 +150,9 @@ constexpr double uneven_tangential_bound = 0.1;
 // whole denoising, to at most noise_tangential_factor nu mean edge lengths (but where it unfolds
 // a face), and the fold sweep moves no vertex farther than noise_sweep_factor nu mean edge lengths
 // from where the iterations left it, but the vertices of faces folded beyond doubt
-// (folded_against_most): a sweep on the clean sharp-sphere otherwise flattens its thin fins,
-// which the fold test reads as folded. Then: clean sharp-sphere 0.945, with noise 1.011
+// (folded_against_most; those of such faces folded against their own target too stay bounded,
+// as they move in the whole plane of their targets, see sweep_folds): a sweep on the clean
+// sharp-sphere otherwise flattens its thin fins, which the fold test reads as folded. Then: clean sharp-sphere 0.945, with noise 1.011
 // (benchmark/repair_effect); measured with the alternatives in doc/reference.md, "Bounded by the
 // noise", and on the benchmark in doc/results.md, "Fold-overs".
 constexpr double noise_tangential_factor = 2.0, noise_sweep_factor = 1.5;
