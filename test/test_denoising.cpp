@@ -1921,15 +1921,18 @@ TEST_CASE(automatic_parameters_are_what_denoise_mesh_uses)
   CHECK(MD::automatic_parameters(noisier, plain).number_of_iterations >
         MD::automatic_parameters(noisy, plain).number_of_iterations);
   // Guidance::automatic, the default: the plain filter below a noise level of 0.28, the guided
-  // method from it on (local scheme), with the bits of the method chosen given by hand; the
-  // global scheme stays plain
+  // method from it on (local scheme) where the noise in random directions folds many faces, with
+  // the bits of the method chosen given by hand; the global scheme stays plain
   for(const Mesh* input : std::initializer_list<const Mesh*>{&noisy, &noisier})
   {
     const MD::Automatic_parameters a = MD::automatic_parameters(*input);
     const bool high = a.noise_level >= 0.28;
-    std::cout << "  automatic guidance: noise level " << a.noise_level << ", "
-              << (a.guidance == MD::Guidance::patch ? "patch" : "none") << "\n";
+    std::cout << "  automatic guidance: noise level " << a.noise_level << ", folded share "
+              << a.folded_share << ", " << (a.guidance == MD::Guidance::patch ? "patch" : "none")
+              << "\n";
     CHECK(a.guidance == (high ? MD::Guidance::patch : MD::Guidance::none));
+    CHECK(high ? a.folded_share >= MD::internal::guided_plain_folded_below && a.planar_share == -1
+               : a.folded_share == -1);
     CHECK(MD::automatic_parameters(*input, params::scheme(MD::Scheme::global)).guidance ==
           MD::Guidance::none);
     Mesh automatic = *input, by_hand = *input;
@@ -2034,6 +2037,67 @@ TEST_CASE(low_noise_iterations_follow_the_filter_decay)
     CHECK(organic ? a.number_of_iterations < level_alone : a.number_of_iterations > level_alone);
     CHECK(ev < ev_alone);
   }
+  return 0;
+}
+
+// Strong noise (a noise level from 0.28 to 0.45) along the normals of an organic model: few
+// folded faces and, in the plain filter's trial, a planar share under 0.2, so the defaults keep
+// the plain filter, closer to the ground truth than the guided method; the same bits as
+// Guidance::none, and the same choice at another scale. Noise in random directions of the same
+// level folds many faces and gets the guided method without a trial; twelve, with noise along
+// its normals, reads a larger planar share and is guided too; and with K given, the guided
+// method runs without measuring.
+TEST_CASE(strong_noise_along_organic_normals_keeps_the_plain_filter)
+{
+  if(!have_shared_data())
+    return test::skipped;
+  const Mesh truth = load(shared + "/clean/bunny.obj");
+  Mesh noisy = truth;
+  MD::add_noise(noisy, MD::Noise::gaussian_normal, 0.3, 3);
+  const MD::Automatic_parameters a = MD::automatic_parameters(noisy);
+  Mesh automatic = noisy, plain = noisy, guided = noisy;
+  CHECK(MD::denoise_mesh(automatic));
+  CHECK(MD::denoise_mesh(plain, params::guidance(MD::Guidance::none)));
+  CHECK(MD::denoise_mesh(guided, params::guidance(MD::Guidance::patch)));
+  const double e_auto = errors(automatic, truth).ev, e_guided = errors(guided, truth).ev;
+  std::cout << std::setprecision(4) << "  bunny, 0.3 along the normals: noise level "
+            << a.noise_level << ", folded share " << a.folded_share << ", planar share "
+            << a.planar_share << "; E_v/mel defaults " << e_auto << ", guided " << e_guided
+            << std::endl;
+  CHECK(a.noise_level >= MD::internal::guided_from_noise_level &&
+        a.noise_level < MD::internal::guided_any_from);
+  CHECK(a.folded_share >= 0 && a.folded_share < MD::internal::guided_plain_folded_below);
+  CHECK(a.planar_share >= 0 && a.planar_share < MD::internal::guided_plain_planar_below);
+  CHECK(a.guidance == MD::Guidance::none && !a.piecewise_planar);
+  CHECK(same_points(automatic, plain));
+  CHECK(all_finite(automatic));
+  CHECK(e_auto < 0.9 * e_guided);
+  const MD::Automatic_parameters scaled = MD::automatic_parameters(scaled_about_origin(noisy, 1000.0));
+  CHECK(scaled.guidance == MD::Guidance::none && scaled.folded_share == a.folded_share &&
+        std::abs(scaled.planar_share - a.planar_share) < 1e-9);
+  // K given: the guided method, nothing measured for the choice
+  const MD::Automatic_parameters given = MD::automatic_parameters(noisy, params::number_of_iterations(10));
+  CHECK(given.guidance == MD::Guidance::patch && given.folded_share == -1 && given.planar_share == -1);
+  // random directions at about the same level: many folded faces, guided, no trial
+  Mesh random = truth;
+  MD::add_noise(random, MD::Noise::gaussian, 0.8, 3);
+  const MD::Automatic_parameters r = MD::automatic_parameters(random);
+  std::cout << "  bunny, Gaussian 0.8: noise level " << r.noise_level << ", folded share "
+            << r.folded_share << std::endl;
+  CHECK(r.noise_level >= MD::internal::guided_from_noise_level &&
+        r.noise_level < MD::internal::guided_any_from);
+  CHECK(r.folded_share >= MD::internal::guided_plain_folded_below);
+  CHECK(r.guidance == MD::Guidance::patch && r.planar_share == -1);
+  // a piecewise planar model along its normals: the trial runs, and finds it planar enough
+  Mesh twelve = load(shared + "/clean/twelve.obj");
+  MD::add_noise(twelve, MD::Noise::gaussian_normal, 0.4, 3);
+  const MD::Automatic_parameters t = MD::automatic_parameters(twelve);
+  std::cout << "  twelve, 0.4 along the normals: noise level " << t.noise_level
+            << ", folded share " << t.folded_share << ", planar share " << t.planar_share
+            << std::endl;
+  CHECK(t.folded_share >= 0 && t.folded_share < MD::internal::guided_plain_folded_below);
+  CHECK(t.planar_share >= MD::internal::guided_plain_planar_below);
+  CHECK(t.guidance == MD::Guidance::patch && !t.piecewise_planar);
   return 0;
 }
 

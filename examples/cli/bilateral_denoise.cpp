@@ -111,14 +111,17 @@ void print_help(std::ostream& os)
         "                            Zhang et al. 2015; best on CAD models with strong noise).\n"
         "                            'patch' alone runs the guided method with its defaults,\n"
         "                            given as 'guided' below; 'automatic': patch in the local\n"
-        "                            scheme from a noise level v of " << MD::internal::guided_from_noise_level << " on, and below it\n"
-        "                            where K is automatic and the input is piecewise planar: at\n"
-        "                            least " << MD::internal::planar_share_threshold << " of its area has its normals, after five\n"
-        "                            iterations of the plain filter, within 4 + 10 v degrees of\n"
-        "                            one of " << MD::internal::planar_planes << " directions (the planar share, printed),\n"
-        "                            and under " << MD::internal::curved_share_below << " of it is smoothly curved, its\n"
-        "                            neighbours' normals turning evenly around a face's (the\n"
-        "                            curved share, printed) [automatic]\n"
+        "                            scheme from a noise level v of " << MD::internal::guided_from_noise_level << " on, but where\n"
+        "                            v < " << MD::internal::guided_any_from << ", K is automatic, under " << MD::internal::guided_plain_folded_below << " of the faces\n"
+        "                            are folded (printed) and the planar share (below) is under\n"
+        "                            " << MD::internal::guided_plain_planar_below << " (an organic shape, its noise along the normals);\n"
+        "                            below " << MD::internal::guided_from_noise_level << " where K is automatic and the input is\n"
+        "                            piecewise planar: at least " << MD::internal::planar_share_threshold << " of its area has its\n"
+        "                            normals, after five iterations of the plain filter, within\n"
+        "                            4 + 10 v degrees of one of " << MD::internal::planar_planes << " directions (the planar\n"
+        "                            share, printed), and under " << MD::internal::curved_share_below << " of it is smoothly\n"
+        "                            curved, its neighbours' normals turning evenly around a\n"
+        "                            face's (the curved share, printed) [automatic]\n"
         "  --normal-iterations K     normal iterations of the local scheme; interleaved: rounds\n"
         "                            [automatic: from the noise level v, tail t and isolated\n"
         "                            outliers i (printed), the value of 1 2 3 5 7 10 14 20 30\n"
@@ -638,6 +641,8 @@ int run(Options o)
             << (guided ? ", guided by patches" : "") << "\n"
             << "noise      level " << a.noise_level << " mean edge lengths, tail "
             << a.noise_tail << ", isolated outliers " << a.isolated_outliers << " (estimated)";
+  if(a.folded_share >= 0)
+    report_out << "; folded share " << a.folded_share << " (measured)";
   if(a.filter_decay >= 0)
     report_out << "; filter decay " << a.filter_decay << " (measured)";
   if(a.planar_share >= 0)

@@ -30,8 +30,9 @@ struct Automatic_parameters
   /// normals turn in its fifth iteration over that of its first (recomputed weights), which
   /// scales the automatic number of iterations under a noise level of 0.11; measured where
   /// `number_of_iterations` is automatic and the noise level under 0.28 (with the guidance
-  /// automatic, or with `sigma_s` automatic: the trial of the shares below), or under 0.11;
-  /// -1 where it was not measured
+  /// automatic, or with `sigma_s` automatic: the trial of the shares below), or under 0.45 with
+  /// the guidance automatic where under 5% of the faces are folded (`folded_share`), or under
+  /// 0.11; -1 where it was not measured
   double filter_decay = -1;
   /// The share of the area whose normals, after the same five iterations, lie within
   /// \f$ 4° + 10° \nu \f$ of one of 12 directions (where `filter_decay` was measured with
@@ -47,6 +48,10 @@ struct Automatic_parameters
   /// at least 0.03), the plain filter's automatic number of iterations is scaled up
   /// (`sparse_creases`)
   double crease_share = -1;
+  /// The share of the input's faces that are folded (`count_folded_faces()`), measured where the
+  /// guidance is automatic, the number of iterations too and the noise level from 0.28 to 0.45
+  /// (local scheme), where it chooses between the guided method and the plain filter; -1 elsewhere
+  double folded_share = -1;
   /// whether the plain filter's automatic number of iterations was scaled up for sharp edges
   /// few for the resolution (`crease_share` under 0.09; `automatic_parameters()`)
   bool sparse_creases = false;
@@ -91,6 +96,7 @@ inline Automatic_parameters parameters_used(const Settings& s, const Problem& p,
   a.planar_share = p.planar_share;
   a.curved_share = p.curved_share;
   a.crease_share = p.crease_share;
+  a.folded_share = p.folded_share;
   a.sparse_creases = p.sparse_creases;
   a.mostly_planar = p.mostly_planar;
   a.piecewise_planar = p.piecewise_planar;
@@ -164,9 +170,13 @@ double estimate_noise_level(const TriangleMesh& tm,
     same noise level, on which the filter soon settles;
   - plain filter, Scheme II: \f$ \lambda = 0.0003 / (s \nu^2) \f$, within [0.0003, 0.1];
   - guidance (`Guidance::automatic`, the default): `Guidance::patch` in the local scheme where
-    \f$ \nu \ge 0.28 \f$; below, where `number_of_iterations` is automatic too, the plain
-    filter's first five iterations (those `filter_decay` measures, and its run goes on from) tell
-    whether the input is piecewise planar: `Guidance::patch` if at least 78% of the area has
+    \f$ \nu \ge 0.28 \f$, except, where `number_of_iterations` is automatic too and
+    \f$ \nu < 0.45 \f$, on an organic shape with its noise along the normals: under 5% of its
+    faces folded (`folded_share`) and, after the plain filter's first five iterations (those
+    `filter_decay` measures, and its run goes on from), a planar share (below) under 0.2, where
+    the plain filter follows the curved surface better; below \f$ \nu = 0.28 \f$, where
+    `number_of_iterations` is automatic, the same five iterations tell whether the input is
+    piecewise planar: `Guidance::patch` if at least 78% of the area has
     its normal within \f$ 4° + 10° \nu \f$ of one of 12 directions (`planar_share`) and under
     2% is smoothly curved (`curved_share`: the planar defaults would cut a boss or a hole into
     facets), `Guidance::none` otherwise;

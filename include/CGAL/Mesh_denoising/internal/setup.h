@@ -92,6 +92,20 @@ constexpr double guided_radius_factor = 2.0; // the radius, in mean centroid dis
 // Guidance::automatic: the patch guidance from this noise level on (local scheme), fitted with
 // the benchmark suite (doc/results.md, "Plain or guided").
 constexpr double guided_from_noise_level = 0.28;
+// From that level up to guided_any_from, where the number of iterations is automatic, an input
+// with few folded faces (under guided_plain_folded_below of its faces, count_folded_faces' test:
+// the noise lies mostly along the normals) runs the plain filter's trial (below), and where its
+// planar share is under guided_plain_planar_below (an organic shape) it keeps the plain filter,
+// which follows a curved surface that the patch guidance, made for planes meeting at edges, cuts
+// into facets: on four organic models with noise along their normals of 0.3 and 0.4 mean edge
+// lengths (nu 0.32-0.42, planar shares 0.12-0.20, folded shares 0-0.016), the plain filter's
+// E_v was 0.78-1.00 of the guided method's. Noise in random directions folds a tenth to a
+// quarter of the faces at these levels, and there the guided method is better on every model;
+// CAD models read planar shares of 0.26 (twelve, along its normals at 0.4) to 0.64
+// (doc/results.md, "Plain or guided").
+constexpr double guided_any_from = 0.45;
+constexpr double guided_plain_folded_below = 0.05;
+constexpr double guided_plain_planar_below = 0.2;
 // Guidance::automatic below that level, where the number of iterations is automatic too: the
 // plain filter's trial iterations (filter_decay) tell whether the input is piecewise planar
 // (planar_share over planar_planes directions within planar_tolerance of the noise level, at
@@ -373,6 +387,7 @@ struct Problem
   double planar_share = -1; // -1: not measured
   double curved_share = -1; // -1: not measured
   double crease_share = -1; // -1: not measured
+  double folded_share = -1; // of the input's faces, where the guidance needed it; -1: not measured
   bool piecewise_planar = false;
   bool mostly_planar = false; // the plain filter with the defaults of a mostly planar input
   bool sparse_creases = false; // the plain filter's K scaled up for sparse creases
@@ -549,10 +564,29 @@ inline void measure_shares(Problem& p, const std::vector<Vec3>& normals)
     p.crease_share = crease_share(p.mesh, normals, p.field.areas, p.mesh.in_region);
 }
 
+// The share of the faces of m (of its region, if it has one) that are folded at its positions
+// (count_folded_faces' test); 0 for a mesh without faces.
+inline double folded_share(const Flat_mesh& m, const Execution& exec)
+{
+  std::vector<Vec3> area;
+  const std::vector<char> folded = folded_faces_at(m, m.points, area, exec);
+  std::size_t count = 0, total = 0;
+  for(std::size_t f = 0; f < folded.size(); ++f)
+    if(m.in_region.empty() || m.in_region[f])
+    {
+      ++total;
+      count += folded[f] != 0;
+    }
+  return total > 0 ? double(count) / double(total) : 0.0;
+}
+
 // Guidance::automatic (the default) resolved for `tm`: in the local scheme, Guidance::patch if
-// the noise level of the input is at least guided_from_noise_level or, where the number of
-// iterations is automatic, if the plain filter's trial finds the input piecewise planar
-// (planar_share_threshold, and no curved parts: curved_share_below), else Guidance::none; the
+// the noise level of the input is at least guided_any_from, or at least guided_from_noise_level
+// unless the number of iterations is automatic and the input has few folded faces
+// (guided_plain_folded_below) and a planar share under guided_plain_planar_below in the plain
+// filter's trial; below guided_from_noise_level, where the number of iterations is automatic, if
+// the trial finds the input piecewise planar (planar_share_threshold, and no curved parts:
+// curved_share_below); else Guidance::none; the
 // global scheme, or a guidance_normal_map, gives Guidance::none (the field, if any, is read by
 // read_settings). Another value is returned as given. Where the choice measured the noise
 // level, `read` receives the mesh it read, with the level, for read_field.
@@ -570,21 +604,35 @@ Guidance resolve_guidance(const TriangleMesh& tm, const NamedParameters& np, con
   if(field_given || choose_parameter(get_parameter(np, internal_np::scheme), Scheme::local) != Scheme::local)
     return Guidance::none;
   read = read_mesh(tm, np, exec);
-  read->noise = estimate_noise(read->mesh, exec);
-  if(read->noise.level >= guided_from_noise_level)
+  Problem& p = *read;
+  p.noise = estimate_noise(p.mesh, exec);
+  const double nu = p.noise.level;
+  const bool strong = nu >= guided_from_noise_level;
+  const bool k_given = given_value<double>(get_parameter(np, CGAL::internal_np::number_of_iterations)).has_value();
+  if(strong && (k_given || nu >= guided_any_from))
     return Guidance::patch;
-  if(given_value<double>(get_parameter(np, CGAL::internal_np::number_of_iterations)))
+  if(k_given)
     return Guidance::none;
+  if(strong)
+  {
+    p.folded_share = folded_share(p.mesh, exec);
+    if(!(p.folded_share < guided_plain_folded_below))
+      return Guidance::patch;
+  }
   // the trial: the plain filter's first iterations (filter_decay), which its run goes on from
   const auto plain = with_guidance(np, Guidance::none);
-  Problem& p = *read;
   read_field(tm, read_settings(plain), plain, p, exec);
   p.trial = filter_decay(p.field, p.mesh.in_region, p.sigma_s, p.sigma_c, exec);
   measure_shares(p, p.trial->last);
-  if(!(p.planar_share >= planar_share_threshold) || !(p.curved_share < curved_share_below))
+  // strong noise along the normals: the plain filter on an organic shape; weaker noise: the
+  // guided method on a piecewise planar one
+  const bool guided = strong ? !(p.planar_share < guided_plain_planar_below)
+                             : p.planar_share >= planar_share_threshold &&
+                                 p.curved_share < curved_share_below;
+  if(!guided)
     return Guidance::none;
   // the guided method's field is read afresh; the mesh and the noise estimate stay
-  p.piecewise_planar = true;
+  p.piecewise_planar = !strong;
   p.decay = p.trial->decay;
   p.field = Normal_field{};
   p.trial.reset();
