@@ -534,6 +534,41 @@ TEST_CASE(a_vertex_far_out_stays_finite)
         CHECK(MD::denoise_mesh(r, params::scheme(scheme).guidance(guidance)));
         CHECK(all_finite(r));
       }
+  // near the end of the double range (1.7e308), the squared distances between centroids
+  // overflow: every denoising refuses with std::invalid_argument and changes nothing, neither
+  // the mesh nor the normal map
+  Mesh huge;
+  CGAL::make_grid(3, 3, huge, true);
+  const auto far = *std::next(vertices(huge).begin(), 6);
+  huge.point(far) = Point(huge.point(far).x(), huge.point(far).y(), 1.7e308);
+  for(MD::Guidance guidance : {MD::Guidance::automatic, MD::Guidance::none, MD::Guidance::patch})
+    for(MD::Scheme scheme : {MD::Scheme::local, MD::Scheme::global})
+    {
+      Mesh r = huge;
+      auto normals = r.add_property_map<Mesh::Face_index, Vector>("f:n", Vector(0, 0, 7)).first;
+      CHECK_THROWS(MD::denoise_mesh(r, params::scheme(scheme).guidance(guidance).face_normal_map(normals)),
+                   std::invalid_argument);
+      CHECK(same_points(r, huge));
+      CHECK(normals[*faces(r).begin()] == Vector(0, 0, 7));
+      // the normal filter alone: finite normals, or a refusal that leaves the map as it was
+      if(guidance == MD::Guidance::automatic)
+        continue;
+      bool refused = false;
+      try
+      {
+        if(scheme == MD::Scheme::local)
+          MD::filter_face_normals_local(r, normals, params::guidance(guidance));
+        else
+          MD::filter_face_normals_global(r, normals, params::guidance(guidance));
+      }
+      catch(const std::invalid_argument&) { refused = true; }
+      for(auto f : faces(r))
+      {
+        const Vector& n = normals[f];
+        CHECK(refused ? n == Vector(0, 0, 7)
+                      : std::isfinite(n.x()) && std::isfinite(n.y()) && std::isfinite(n.z()));
+      }
+    }
   return 0;
 }
 

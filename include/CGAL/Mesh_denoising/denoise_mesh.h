@@ -29,6 +29,9 @@ bool denoise_mesh_with(TriangleMesh& tm, const NamedParameters& np, const Execut
   std::vector<internal::Vec3> x, normals;
   if(!internal::denoise(p, s, solver, x, normals, internal::Progress{&p.callback}, exec))
     return false;
+  // the normals are checked before the points are written, so that a refusal changes nothing
+  if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::face_normal_t>::value)
+    internal::require_finite(normals, "filtered normals");
   internal::write_points(tm, p.mesh, x, np);
   if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::face_normal_t>::value)
     internal::write_face_normals(tm, CGAL::get_initialized_face_index_map(tm, np), p.mesh, normals,

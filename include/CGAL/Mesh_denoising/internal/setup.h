@@ -750,11 +750,26 @@ std::pair<Settings, Problem> read_resolved(const TriangleMesh& tm, const NamedPa
   return {std::move(s), std::move(p)};
 }
 
+// A result that is not finite is refused before anything is written back, so that the caller's
+// mesh and maps are left as they were. Only an input whose coordinates lie near the end of the
+// double range brings it about, where the squared distances between centroids overflow (a grid of
+// unit faces with one vertex lifted to 1.7e308; at 1e300 the result is finite: test
+// a_vertex_far_out_stays_finite).
+inline void require_finite(const std::vector<Vec3>& v, const char* what)
+{
+  for(const Vec3& a : v)
+    if(!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z))
+      throw std::invalid_argument(std::string("Mesh_denoising: the ") + what +
+                                  " overflowed: the mesh's coordinates are too large for double "
+                                  "arithmetic; nothing was written");
+}
+
 // The bridge back: `normals`, `x` are in the order of `m`, the source's maps in its own.
 template <typename TriangleMesh, typename FaceIndexMap, typename FaceNormalMap>
 void write_face_normals(const TriangleMesh& tm, FaceIndexMap fim, const Flat_mesh& m,
                         const std::vector<Vec3>& normals, FaceNormalMap face_normals)
 {
+  require_finite(normals, "filtered normals");
   using Vector = typename boost::property_traits<FaceNormalMap>::value_type;
   for(auto f : faces(tm))
   {
@@ -767,6 +782,7 @@ template <typename TriangleMesh, typename NamedParameters>
 void write_points(TriangleMesh& tm, const Flat_mesh& m, const std::vector<Vec3>& x,
                   const NamedParameters& np)
 {
+  require_finite(x, "vertex positions");
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
