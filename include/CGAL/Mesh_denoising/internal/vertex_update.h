@@ -353,10 +353,11 @@ struct Tangential_face
   std::array<float, 3> height;
 };
 
-// A corner's squared height f0^2 / |e|^2 for a record, in single precision: +inf marks a folded
-// face (folded_around), so a height beyond the float range is the largest float, and one that is
-// not a number (an input far beyond the unit scale, whose squares overflow) is 0, which leaves the
-// exact test of tangential_fraction to that corner.
+// A corner's squared height f0^2 / |e|^2 for a record, in single precision: +inf marks a face
+// folded against its target (the tangential iterations read a vertex's faces as folded from it),
+// so a height beyond the float range is the largest float, and one that is not a number (an input
+// far beyond the unit scale, whose squares overflow) is 0, which leaves the exact test of
+// tangential_fraction to that corner.
 inline float squared_height(double f0, const Vec3& e)
 {
   const double h = f0 * f0 / squared_length(e);
@@ -390,41 +391,37 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
   return t;
 }
 
-// Whether a face around v is folded against its target normal at the start of the iteration
-// (its heights in `records` are infinite then).
-inline bool folded_around(const Flat_mesh& m, const std::vector<Tangential_face>& records, Index v)
+// The largest t in [0, 1] for which a vertex whose tangential steps so far sum to `drift` can
+// take t dt and keep the sum within `bound` (or within its length so far, where an unfolding took
+// it beyond): the larger root of |drift + t dt|^2 = limit^2, a convex quadratic that is not
+// positive at t = 0, so [0, root] is where the sum stays within. The caller takes the cut before
+// the fold cut (tangential_fraction): both scale dt, each to the largest fraction its bound
+// allows, so the order gives the same step, and a step cut here first is short enough to skip
+// the fold cut's loop more often (on nefertiti-100k 41% of the vertices are at their bound in
+// the tangential iterations).
+inline double drift_fraction(const Vec3& drift, const Vec3& dt, double bound)
 {
-  for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
-    if(records[m.vertex_faces.items[k]].height[0] == HUGE_VALF)
-      return true;
-  return false;
-}
-
-// The tangential step dt of a vertex whose earlier ones sum to `drift`, shortened so that the sum
-// stays within `bound` (or within its length so far, where an unfolding took it beyond), unless
-// the vertex unfolds a face (`unfolds()`, asked only where the step would go beyond: then it is
-// whole); `drift` takes the step.
-template <typename Unfolds>
-inline Vec3 within_drift(Vec3& drift, Vec3 dt, double bound, const Unfolds& unfolds)
-{
-  const double d2 = squared_length(drift);
+  const double d2 = squared_length(drift), a = squared_length(dt);
   const double limit2 = std::max(bound * bound, d2);
-  if(squared_length(drift + dt) > limit2 && !unfolds())
+  const Vec3 sum = drift + dt;
+  if(!(squared_length(sum) > limit2))
+    return 1.0;
+  // a t^2 + 2 b t + c with c = d2 - limit2 <= 0, in the form of the root that does not cancel;
+  // where the products of four lengths could leave the double range (lengths beyond 1e75 or
+  // below 1e-75), in units of the longer of drift and dt
+  double b = dot(drift, dt), c = d2 - limit2, aa = a;
+  const double s2 = std::max(a, d2);
+  if(!(s2 < 1e150 && s2 > 1e-150))
   {
-    // the t in [0, 1] with |drift + t dt| = the limit: the larger root of a t^2 + 2 b t + c, in
-    // units of the longer of drift and dt (the products of four lengths overflow beyond 1e77
-    // otherwise), and in the form that does not cancel
-    const double s = std::sqrt(std::max(squared_length(dt), d2));
+    const double s = std::sqrt(s2);
     const Vec3 p = (1.0 / s) * drift, q = (1.0 / s) * dt;
-    const double a = squared_length(q), b = dot(p, q), c = squared_length(p) - limit2 / (s * s);
-    const double r = std::sqrt(std::max(0.0, b * b - a * c));
-    double t = b > 0 ? -c / (b + r) : (r - b) / a;
-    if(!(t >= 0))
-      t = 0;
-    dt = std::min(t, 1.0) * dt;
+    aa = squared_length(q);
+    b = dot(p, q);
+    c = squared_length(p) - limit2 / (s * s);
   }
-  drift += dt;
-  return dt;
+  const double r = std::sqrt(std::max(0.0, b * b - aa * c));
+  const double t = b > 0 ? -c / (b + r) : (r - b) / aa;
+  return t >= 0 ? std::min(t, 1.0) : 0.0;
 }
 
 // Asks for the cache line at p ahead of its use: the iterations gather their faces' records
@@ -458,7 +455,7 @@ constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-
 // stay put. On the caller's creases, the tangential step is along the crease line, and none at
 // a junction, whatever the crease motion. The step is cut where it would fold a face (tangential_fraction),
 // and bounded in sum, by the noise and on a mesh of uneven faces (u.tangential_bound,
-// within_drift, repair_bounds).
+// drift_fraction, repair_bounds).
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
@@ -642,6 +639,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
           {
             Vec3 s, sc;
             double lowest = HUGE_VAL; // the least squared height of the faces around v
+            float highest = 0; // the greatest: +inf where a face is folded against its target
             for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
             {
               if(k + prefetch_ahead < incidences)
@@ -654,15 +652,18 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
               const Tangential_face& r = tf[f];
               s += g[f];
               sc += r.c;
-              lowest = std::min(lowest, double(r.height[corner[k]]));
+              const float h = r.height[corner[k]];
+              lowest = std::min(lowest, double(h));
+              highest = std::max(highest, h);
             }
+            const bool folded = highest == HUGE_VALF;
             d = normal_step(v, s);
             if(slide)
               d = along_crease(v, d);
             double share = frame[v][6]; // 1 / the number of centroids in sc
             if(!gaps.vertex.empty() && gaps.vertex[v])
             {
-              if(!folded_around(m, tf, Index(v)))
+              if(!folded)
               {
                 step[v] = u.prevent_inversions ? d : moved(v, d);
                 continue;
@@ -689,13 +690,15 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
                                              q[2] * l.x + q[4] * l.y + q[5] * l.z};
             if(creases) // along the crease line only, whatever the crease motion
               dt = along_crease(v, dt);
+            // within the bound on the steps' sum, but where v unfolds a face (drift_fraction)
+            if(tangential_bounded && !folded)
+              dt = drift_fraction(drift[v], dt, u.tangential_bound) * dt;
             // a step within the margin times the least height folds no face; a longer one is
             // cut to what tangential_fraction allows
             if(!(squared_length(dt) <= tangential_margin * tangential_margin * lowest))
               dt = tangential_fraction(m, normals, x, corner, tf, Index(v), dt) * dt;
             if(tangential_bounded)
-              dt = within_drift(drift[v], dt, u.tangential_bound,
-                                [&] { return folded_around(m, tf, Index(v)); });
+              drift[v] += dt;
             d += dt;
           }
           step[v] = u.prevent_inversions ? d : moved(v, d);
