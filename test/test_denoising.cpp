@@ -734,6 +734,37 @@ TEST_CASE(metrics_on_hand_computed_cases)
   }
   CHECK(MD::normal_error<Kernel>(shifted, truth).msae < 1e-20);
 
+  // the Hausdorff distance's samples: on the surface, spread by area (two triangles of areas 1
+  // and 3: a quarter of the points in the first), the same on every call, and so the distance
+  {
+    Mesh uneven;
+    const auto a = uneven.add_vertex(Point(0, 0, 0)), b = uneven.add_vertex(Point(1, 0, 0)),
+               c = uneven.add_vertex(Point(1, 2, 0)), e = uneven.add_vertex(Point(-2, 2, 0));
+    uneven.add_face(a, b, c); // area 1
+    uneven.add_face(a, c, e); // area 3: |(1, 2) x (-2, 2)| / 2
+    const std::size_t count = 100000;
+    const auto points = MD::internal::hausdorff_samples(uneven, count, 1);
+    CHECK(points.size() == 4 + count);
+    CHECK(points == MD::internal::hausdorff_samples(uneven, count, 1));
+    std::size_t first = 0; // right of the line a-c: in face (a, b, c)
+    double farthest = 0;
+    for(std::size_t i = 4; i < points.size(); ++i)
+    {
+      const Point& q = points[i];
+      farthest = std::max(farthest, std::abs(q.z()));
+      first += 2 * q.x() - q.y() > 0 ? 1 : 0;
+    }
+    CHECK(farthest == 0);
+    CHECK(std::abs(double(first) / double(count) - 0.25) < 0.01);
+    const Mesh truth_f = load(shipped + "/fandisk.off"), noisy_f = load(shipped + "/fandisk_noisy.off");
+    const double h1 = MD::Hausdorff_distance(noisy_f, truth_f), h2 = MD::Hausdorff_distance(noisy_f, truth_f);
+    CHECK(h1 == h2);
+    // four times as many samples begin with these (the same draws in the same order), so they
+    // find as far a point or a farther one, but not much farther
+    const double h4 = MD::Hausdorff_distance(noisy_f, truth_f, 40);
+    CHECK(h1 > 0 && h1 <= h4 && h4 < 1.1 * h1);
+  }
+
   // tilt one triangle's vertex so that its normal turns by a known angle
   Mesh tilted = truth;
   const double theta = 0.1;

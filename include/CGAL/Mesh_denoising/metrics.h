@@ -17,7 +17,13 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 
+#include <CGAL/barycenter.h>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -151,27 +157,83 @@ Normal_error normal_error(const TriangleMesh& mesh, const TriangleMesh& truth)
   return e;
 }
 
+namespace internal {
+
+// The points at which Hausdorff_distance samples the surface tm: its vertices, then `count`
+// points spread uniformly over its area, each in a face chosen with probability proportional to
+// its area and at uniform barycentric coordinates there, from a Mersenne twister of the given
+// seed, so that the same mesh gives the same points on every call and every platform. (CGAL's
+// own random sampling, through approximate_Hausdorff_distance's random_seed, seeds the choice of
+// the faces but places the points in them from CGAL's default random generator, which is seeded
+// from the clock: the benchmark's Hausdorff column changed by up to 3% between two runs of the
+// same binary.)
+template <typename TriangleMesh>
+std::vector<typename boost::property_traits<
+  typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type>
+hausdorff_samples(const TriangleMesh& tm, std::size_t count, std::uint64_t seed)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+  const auto vpm = get(CGAL::vertex_point, tm);
+  std::vector<Point> points;
+  points.reserve(num_vertices(tm) + count);
+  for(auto v : vertices(tm))
+    points.push_back(get(vpm, v));
+  std::vector<std::array<Point, 3>> triangles;
+  std::vector<double> cumulative; // the faces' areas summed in face order
+  double total = 0;
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    const std::array<Point, 3> t{get(vpm, source(h, tm)), get(vpm, target(h, tm)),
+                                 get(vpm, target(next(h, tm), tm))};
+    const double a = std::sqrt(CGAL::to_double(CGAL::squared_area(t[0], t[1], t[2])));
+    if(!(a > 0))
+      continue;
+    total += a;
+    triangles.push_back(t);
+    cumulative.push_back(total);
+  }
+  if(triangles.empty())
+    return points;
+  std::mt19937_64 random(seed);
+  auto uniform = [&random] { return double(random() >> 11) * 0x1.0p-53; }; // in [0, 1)
+  for(std::size_t i = 0; i < count; ++i)
+  {
+    const std::size_t k = std::min<std::size_t>(
+      std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), uniform() * total) -
+                  cumulative.begin()),
+      triangles.size() - 1);
+    // uniform over the triangle: a + s (1 - r) (b - a) + s r (c - a), s the root of a uniform
+    const double s = std::sqrt(uniform()), r = uniform();
+    const std::array<Point, 3>& t = triangles[k];
+    points.push_back(CGAL::barycenter(t[0], 1 - s, t[1], s * (1 - r), t[2], s * r));
+  }
+  return points;
+}
+
+} // namespace internal
+
 /*!
   \ingroup PkgMeshDenoisingRef
   An approximation of the symmetric Hausdorff distance between the surfaces `a` and `b`: the
-  largest distance from a sample point of one surface to the other surface, both ways, through
-  `CGAL::Polygon_mesh_processing::approximate_symmetric_Hausdorff_distance()`. Each surface is
-  sampled at its vertices and at `points_per_face * num_faces()` random points (seeded, so the
-  result repeats) spread uniformly over its area.
+  largest distance from a sample point of one surface to the other surface, both ways
+  (`CGAL::Polygon_mesh_processing::max_distance_to_triangle_mesh()`). Each surface is sampled at
+  its vertices and at `points_per_face * num_faces()` points spread uniformly over its area, from
+  a random generator of a fixed seed, so that the same meshes give the same distance on every
+  call.
   \pre both meshes are non-empty triangle meshes.
 */
 template <typename TriangleMesh>
 double Hausdorff_distance(const TriangleMesh& a, const TriangleMesh& b, unsigned points_per_face = 10)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  auto sampling = [&](const TriangleMesh& tm) {
-    return CGAL::parameters::use_random_uniform_sampling(true)
-      .number_of_points_on_faces(std::size_t(points_per_face) * num_faces(tm))
-      .do_sample_edges(false)
-      .random_seed(1);
+  auto one_way = [&](const TriangleMesh& from, const TriangleMesh& to) {
+    const auto points =
+      internal::hausdorff_samples(from, std::size_t(points_per_face) * num_faces(from), 1);
+    return PMP::max_distance_to_triangle_mesh<CGAL::Sequential_tag>(points, to);
   };
-  return (std::max)(PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(a, b, sampling(a)),
-                    PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(b, a, sampling(b)));
+  return (std::max)(one_way(a, b), one_way(b, a));
 }
 
 } // namespace Mesh_denoising
