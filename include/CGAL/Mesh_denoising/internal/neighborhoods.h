@@ -428,6 +428,36 @@ inline Index face_across(const Flat_mesh& m, std::size_t f, int k)
   return found;
 }
 
+// face_across for each edge k of face f, from two loops over vertex fans instead of three: the
+// fan of corner 0 holds the faces across edges 1 (corners 0-1) and 0 (corners 2-0), that of
+// corner 1 the face across edge 2 (corners 1-2). A face shares an edge with f where it holds
+// both of its corners, whichever corner's fan it is found in, so each entry is face_across's.
+inline std::array<Index, 3> faces_across_edges(const Flat_mesh& m, std::size_t f)
+{
+  const std::array<Index, 3>& t = m.faces[f];
+  std::array<Index, 3> found{no_face, no_face, no_face};
+  auto meet = [&found](int k, Index g) { found[k] = found[k] == no_face ? g : many_faces; };
+  for(Index q = m.vertex_faces.begin(t[0]); q < m.vertex_faces.end(t[0]); ++q)
+  {
+    const Index g = m.vertex_faces.items[q];
+    if(g == Index(f))
+      continue;
+    const std::array<Index, 3>& u = m.faces[g];
+    if(u[0] == t[1] || u[1] == t[1] || u[2] == t[1])
+      meet(1, g);
+    if(u[0] == t[2] || u[1] == t[2] || u[2] == t[2])
+      meet(0, g);
+  }
+  for(Index q = m.vertex_faces.begin(t[1]); q < m.vertex_faces.end(t[1]); ++q)
+  {
+    const Index g = m.vertex_faces.items[q];
+    const std::array<Index, 3>& u = m.faces[g];
+    if(g != Index(f) && (u[0] == t[2] || u[1] == t[2] || u[2] == t[2]))
+      meet(2, g);
+  }
+  return found;
+}
+
 // Per face, face_across for each of its edges.
 inline std::vector<std::array<Index, 3>> faces_across(const Flat_mesh& m, const Execution& exec)
 {
@@ -435,8 +465,7 @@ inline std::vector<std::array<Index, 3>> faces_across(const Flat_mesh& m, const 
   resize_large(across, m.number_of_faces());
   for_blocks(exec, m.number_of_faces(), [&](std::size_t b, std::size_t e) {
     for(std::size_t f = b; f < e; ++f)
-      for(int k = 0; k < 3; ++k)
-        across[f][k] = face_across(m, f, k);
+      across[f] = faces_across_edges(m, f);
   });
   return across;
 }

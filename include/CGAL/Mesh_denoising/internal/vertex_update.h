@@ -748,9 +748,10 @@ constexpr int edge_order[3] = {1, 2, 0};
 inline bool folded_face(const Flat_mesh& m, const std::vector<Vec3>& area, std::size_t f)
 {
   Vec3 mean;
+  const std::array<Index, 3> across = faces_across_edges(m, f);
   for(int k : edge_order)
   {
-    const Index g = face_across(m, f, k);
+    const Index g = across[k];
     if(g != no_face && g != many_faces)
       mean += area[g];
   }
@@ -765,9 +766,10 @@ inline bool folded_face(const Flat_mesh& m, const std::vector<Vec3>& area, std::
 inline bool folded_against_most(const Flat_mesh& m, const std::vector<Vec3>& area, std::size_t f)
 {
   int against = 0, across = 0;
+  const std::array<Index, 3> faces = faces_across_edges(m, f);
   for(int k : edge_order)
   {
-    const Index g = face_across(m, f, k);
+    const Index g = faces[k];
     if(g != no_face && g != many_faces)
     {
       ++across;
@@ -973,9 +975,10 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
       if(!folded[f])
         continue;
       Vec3 mean; // the area-weighted mean target of the faces across its edges
+      const std::array<Index, 3> across = faces_across_edges(m, f);
       for(int k : edge_order)
       {
-        const Index g = face_across(m, f, k);
+        const Index g = across[k];
         if(g != no_face && g != many_faces)
           mean += std::sqrt(squared_length(area[g])) * normals[g];
       }
