@@ -401,26 +401,25 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
 // the tangential iterations).
 inline double drift_fraction(const Vec3& drift, const Vec3& dt, double bound)
 {
-  const double d2 = squared_length(drift), a = squared_length(dt);
+  const double d2 = squared_length(drift);
   const double limit2 = std::max(bound * bound, d2);
-  const Vec3 sum = drift + dt;
-  if(!(squared_length(sum) > limit2))
+  if(!(squared_length(drift + dt) > limit2))
     return 1.0;
   // a t^2 + 2 b t + c with c = d2 - limit2 <= 0, in the form of the root that does not cancel;
   // where the products of four lengths could leave the double range (lengths beyond 1e75 or
   // below 1e-75), in units of the longer of drift and dt
-  double b = dot(drift, dt), c = d2 - limit2, aa = a;
+  double a = squared_length(dt), b = dot(drift, dt), c = d2 - limit2;
   const double s2 = std::max(a, d2);
   if(!(s2 < 1e150 && s2 > 1e-150))
   {
     const double s = std::sqrt(s2);
     const Vec3 p = (1.0 / s) * drift, q = (1.0 / s) * dt;
-    aa = squared_length(q);
+    a = squared_length(q);
     b = dot(p, q);
     c = squared_length(p) - limit2 / (s * s);
   }
-  const double r = std::sqrt(std::max(0.0, b * b - aa * c));
-  const double t = b > 0 ? -c / (b + r) : (r - b) / aa;
+  const double r = std::sqrt(std::max(0.0, b * b - a * c));
+  const double t = b > 0 ? -c / (b + r) : (r - b) / a;
   return t >= 0 ? std::min(t, 1.0) : 0.0;
 }
 
