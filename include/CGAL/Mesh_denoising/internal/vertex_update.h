@@ -124,74 +124,38 @@ inline Gap_faces gap_faces(const Flat_mesh& m, const std::vector<Vec3>& x)
   return gap;
 }
 
-// Faces that differ much in size by design: at least uneven_faces_share of the area lies in faces
-// of more than uneven_faces_ratio times the area of an equilateral triangle of the mean edge
-// length, as on a mesh refined locally (the benchmark's cylinder-refined: 0.93; every other mesh
-// of the benchmark 0.13 or less: sharp-sphere 0.13, octa-flower 0.04). The ratio 4 is twice the
-// spacing, as in the test that takes the adaptive spatial width (uneven_spacing). There the
-// umbrella step evens the faces out: the vertices slide along the surface towards the large
-// faces, far beyond the noise, and E_v rises (cylinder-refined gaussian-0.1 with Scheme II: 1.061
-// times E_v without the repair, over ten draws of the noise). So on such a mesh the tangential
-// steps of a vertex are bounded, summed over a denoising (or a call of update_vertices), to
-// uneven_tangential_bound mean edge lengths, except at a vertex with a face folded against its
-// target, which unfolds as anywhere else (then 0.991; doc/results.md, "Fold-overs"). The noise
-// bounds the same sum too (repair_bounds), over a whole denoising.
-constexpr double uneven_faces_ratio = 4.0, uneven_faces_share = 0.5;
-constexpr double uneven_tangential_bound = 0.1;
-
-// The noise bounds the repair: where no face around a vertex is folded against its target, the
-// noise displaced it by about the noise level nu (estimate_noise, in mean edge lengths) along the
-// surface as well as across it, and moving it back is undoing noise; moving it farther is
-// remeshing. On a mesh whose faces are not where the umbrella step's equilibrium puts them (any
-// mesh but an isotropic remesh), that slides the vertices over the input's own creases and
-// kinks: on the clean sharp-sphere the defaults moved the vertices 0.19 mean edge lengths along
-// the surface and came out at 1.55 times the E_v of the same run without the repair, and with
-// noise of 0.1 mean edge lengths at 1.030 (Scheme II). So a vertex's tangential steps sum, over a
-// whole denoising, to at most noise_tangential_factor nu mean edge lengths (but where it unfolds
-// a face), and the fold sweep moves no vertex farther than noise_sweep_factor nu mean edge lengths
-// from where the iterations left it, but the vertices of faces folded beyond doubt
-// (folded_against_most; those of such faces folded against their own target too stay bounded,
-// as they move in the whole plane of their targets, see sweep_folds): a sweep on the clean
-// sharp-sphere otherwise flattens its thin fins, which the fold test reads as folded. Then: clean sharp-sphere 0.945, with noise 1.011
-// (benchmark/repair_effect); measured with the alternatives in doc/reference.md, "Bounded by the
-// noise", and on the benchmark in doc/results.md, "Fold-overs".
-constexpr double noise_tangential_factor = 2.0, noise_sweep_factor = 1.5;
+// The repair's bounds. The tangential steps unfold: a vertex takes them only where a face around
+// it is folded against its target, and then within the length its steps so far sum to
+// (drift_fraction), so that once its faces are unfolded it stays where the unfolding left it.
+// Everywhere else the umbrella step would be remeshing, which moves the vertices off the surface
+// the targets define: with the clean mesh's own normals as targets (benchmark/oracle_targets), on
+// sharp-sphere gaussian-0.1 the vertex update with the step bounded by twice the noise level
+// instead came out at 1.098 times the E_v without the repair, and 1.172 times the face-sampled
+// distance. Measured against the bounds of 0.5, 1, 1.5 and 2 times the noise level on the
+// benchmark in doc/results.md, "Fold-overs".
+//
+// The fold sweep moves no vertex farther than noise_sweep_factor nu mean edge lengths (nu, the
+// noise level of estimate_noise, in mean edge lengths) from where the iterations left it, but the
+// vertices of faces folded beyond doubt (folded_against_most; those of such faces folded against
+// their own target too stay bounded, as they move in the whole plane of their targets, see
+// sweep_folds): a sweep on the clean sharp-sphere otherwise flattens its thin fins, which the fold
+// test reads as folded (doc/reference.md, "Bounded by the noise").
+constexpr double noise_sweep_factor = 1.5;
 
 // The bounds of the repair on m, from the positions x of the input and its noise level nu (in
-// mean edge lengths; a negative nu: no noise bounds), in the units of x; HUGE_VAL: none.
+// mean edge lengths; a negative nu: no sweep bound), in the units of x; HUGE_VAL: none.
 struct Repair_bounds
 {
-  double tangential = HUGE_VAL; // on a vertex's tangential steps summed (but where it unfolds)
-  double sweep = HUGE_VAL;      // on a vertex's move in the fold sweep
+  double tangential = 0;   // on a vertex's tangential steps summed, but where it unfolds
+  double sweep = HUGE_VAL; // on a vertex's move in the fold sweep
 };
 
 inline Repair_bounds repair_bounds(const Flat_mesh& m, const std::vector<Vec3>& x, double nu)
 {
   Repair_bounds b;
-  const std::size_t nf = m.number_of_faces();
-  auto area = [&](std::size_t f) { return 0.5 * std::sqrt(squared_length(area_normal(m, x, f))); };
-  double total = 0;
-  for(std::size_t f = 0; f < nf; ++f)
-    total += area(f);
-  if(nf == 0 || !(total > 0))
+  if(m.number_of_faces() == 0 || !(nu >= 0))
     return b;
-  const double mel = mean_edge_length(m, x);
-  if(nu >= 0)
-  {
-    b.tangential = noise_tangential_factor * nu * mel;
-    b.sweep = noise_sweep_factor * nu * mel;
-  }
-  // faces uneven by design (uneven_faces_ratio)
-  const double large = uneven_faces_ratio * std::sqrt(3.0) / 4.0 * mel * mel;
-  double wide = 0; // the areas again, rather than a buffer of them (a fresh page costs a fault)
-  for(std::size_t f = 0; f < nf; ++f)
-  {
-    const double a = area(f);
-    if(a > large)
-      wide += a;
-  }
-  if(wide >= uneven_faces_share * total)
-    b.tangential = std::min(b.tangential, uneven_tangential_bound * mel);
+  b.sweep = noise_sweep_factor * nu * mean_edge_length(m, x);
   return b;
 }
 
@@ -452,9 +416,10 @@ constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-
 // normals around v leave free: the tangent plane on a smooth part, the feature line on a crease,
 // none at a corner. So it does not move the surface where the normals define it, and features
 // stay put. On the caller's creases, the tangential step is along the crease line, and none at
-// a junction, whatever the crease motion. The step is cut where it would fold a face (tangential_fraction),
-// and bounded in sum, by the noise and on a mesh of uneven faces (u.tangential_bound,
-// drift_fraction, repair_bounds).
+// a junction, whatever the crease motion. The step is cut where it would fold a face
+// (tangential_fraction), and its sum is bounded by u.tangential_bound but where the vertex has a
+// face folded against its target (drift_fraction). The bound is 0 by default (repair_bounds): only
+// the vertices of folded faces take the step, and keep within the length it took them.
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
