@@ -11,7 +11,11 @@
 //     clean vertex normal) and along it, in mean edge lengths.
 //
 //   repair_effect --clean CLEAN (--noisy NOISY | --noise KIND --level L --seed S)
-//                 [--scheme local|global] [--guided]
+//                 [--scheme local|global] [--guided] [--true-normals]
+//
+// --true-normals (generated noise only): instead of the defaults, the vertex update alone (10
+// iterations) with the clean mesh's own face normals as targets, with and without the repair:
+// what the repair does where the targets are exact.
 //
 // With --level 0 the clean mesh itself is denoised: what the repair does to an input without
 // noise. doc/reference.md ("Bounded by the noise") quotes it.
@@ -22,6 +26,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <CGAL/Mesh_denoising/denoise_mesh.h>
+#include <CGAL/Mesh_denoising/update_vertex_positions.h>
 #include <CGAL/Mesh_denoising/metrics.h>
 
 #include "noise_kinds.h"
@@ -97,7 +102,7 @@ int main(int argc, char** argv)
     std::string clean_file, noisy_file, kind, scheme = "local";
     double level = -1;
     unsigned long seed = 1;
-    bool guided = false;
+    bool guided = false, true_normals = false;
     for(int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
@@ -113,12 +118,13 @@ int main(int argc, char** argv)
       else if(a == "--seed") seed = std::stoul(next());
       else if(a == "--scheme") scheme = next();
       else if(a == "--guided") guided = true;
+      else if(a == "--true-normals") true_normals = true;
       else throw std::runtime_error("repair_effect: unknown option " + a);
     }
     if(clean_file.empty() || (noisy_file.empty() == kind.empty()) || (!kind.empty() && !(level >= 0)) ||
-       (scheme != "local" && scheme != "global"))
+       (scheme != "local" && scheme != "global") || (true_normals && !noisy_file.empty()))
       throw std::runtime_error("usage: repair_effect --clean CLEAN (--noisy NOISY | --noise gaussian|impulsive|normal|mixed "
-                               "--level L --seed S) [--scheme local|global] [--guided]");
+                               "--level L --seed S) [--scheme local|global] [--guided] [--true-normals]");
     const Mesh clean = read(clean_file);
     Mesh noisy = clean;
     if(!noisy_file.empty())
@@ -135,7 +141,17 @@ int main(int argc, char** argv)
       Mesh m = noisy;
       auto np = MD::parameters::repair_fold_overs(repair == 1)
                   .scheme(scheme == "global" ? MD::Scheme::global : MD::Scheme::local);
-      const bool done = guided ? MD::denoise_mesh(m, np.guidance(MD::Guidance::patch)) : MD::denoise_mesh(m, np);
+      bool done = false;
+      if(true_normals)
+      {
+        // the same faces in the same order: the clean mesh's normals are the targets
+        auto targets = m.add_property_map<Mesh::Face_index, Kernel::Vector_3>("f:targets").first;
+        PMP::compute_face_normals(clean, targets);
+        done = MD::update_vertex_positions(m, targets,
+                                           MD::parameters::repair_fold_overs(repair == 1).number_of_vertex_iterations(10));
+      }
+      else
+        done = guided ? MD::denoise_mesh(m, np.guidance(MD::Guidance::patch)) : MD::denoise_mesh(m, np);
       if(!done)
         throw std::runtime_error("repair_effect: the denoising did not finish");
       ev[repair] = truth.vertex_error(m) / mel;
