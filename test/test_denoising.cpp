@@ -2391,6 +2391,44 @@ TEST_CASE(the_repair_bounds_the_tangential_steps)
             << " folded faces, " << MD::count_folded_faces(pushed) << " after the update" << std::endl;
   CHECK(MD::count_folded_faces(pushed) == 0);
 
+  // With the bound 0 (the default), only the vertices of faces folded against their targets, and
+  // those that took steps before, gather their faces' records, made from the positions; the
+  // others take the normal term alone. On the shipped fandisk (105 folded faces) with the plain
+  // filter's normals, that gives what the general path gives with a bound too small to move a
+  // vertex (1e-300), to rounding at that bound, and moves the vertices of folded faces.
+  {
+    const Mesh noisy = load(shipped + "/fandisk_noisy.off");
+    Mesh copy = noisy;
+    auto targets = copy.add_property_map<Mesh::Face_index, Vector>("f:n").first;
+    CHECK(MD::filter_face_normals_local(copy, targets));
+    const MDI::Flat_mesh fn = flat(copy);
+    std::vector<MDI::Vec3> n(fn.number_of_faces());
+    for(auto f : faces(copy))
+      n[fn.face(f.idx())] = MDI::Vec3{targets[f].x(), targets[f].y(), targets[f].z()};
+    MDI::Vertex_update w;
+    w.iterations = 10;
+    w.repair_fold_overs = true;
+    w.noise_level = 0.2;
+    std::vector<MDI::Vec3> own = fn.points, general = fn.points, none = fn.points;
+    w.tangential_bound = 0;
+    CHECK(MDI::update_vertices(fn, n, w, own, MDI::Progress{}));
+    w.tangential_bound = 1e-300;
+    CHECK(MDI::update_vertices(fn, n, w, general, MDI::Progress{}));
+    w.repair_fold_overs = false;
+    CHECK(MDI::update_vertices(fn, n, w, none, MDI::Progress{}));
+    double apart = 0, moved = 0;
+    for(std::size_t v = 0; v < own.size(); ++v)
+    {
+      apart = std::max(apart, std::sqrt(squared_length(own[v] - general[v])));
+      moved = std::max(moved, std::sqrt(squared_length(own[v] - none[v])));
+    }
+    const double fmel = MDI::mean_edge_length(fn, fn.points);
+    std::cout << "  fandisk_noisy, bound 0 against 1e-300: " << apart / fmel
+              << " mean edge lengths apart; against no repair: " << moved / fmel << std::endl;
+    CHECK(apart <= 1e-12 * fmel);
+    CHECK(moved > 0.1 * fmel);
+  }
+
   // a clean plane, jittered (faces of even size): the defaults with the repair keep it as it is,
   // where the umbrella step alone would even it out
   Mesh plane;

@@ -128,11 +128,11 @@ inline Gap_faces gap_faces(const Flat_mesh& m, const std::vector<Vec3>& x)
 // it is folded against its target, and then within the length its steps so far sum to
 // (drift_fraction), so that once its faces are unfolded it stays where the unfolding left it.
 // Everywhere else the umbrella step would be remeshing, which moves the vertices off the surface
-// the targets define: with the clean mesh's own normals as targets (benchmark/oracle_targets), on
-// sharp-sphere gaussian-0.1 the vertex update with the step bounded by twice the noise level
-// instead came out at 1.098 times the E_v without the repair, and 1.172 times the face-sampled
-// distance. Measured against the bounds of 0.5, 1, 1.5 and 2 times the noise level on the
-// benchmark in doc/results.md, "Fold-overs".
+// the targets define: with the clean mesh's own normals as targets (benchmark/repair_effect
+// --true-normals), on sharp-sphere gaussian-0.1 the vertex update with the steps bounded by twice
+// the noise level instead came out at 1.079 times the E_v without the repair, and 1.193 times
+// the face-sampled distance. Measured against the bounds of 0.5, 1, 1.5 and 2 times the noise
+// level on the benchmark in doc/results.md, "Fold-overs".
 //
 // The fold sweep moves no vertex farther than noise_sweep_factor nu mean edge lengths (nu, the
 // noise level of estimate_noise, in mean edge lengths) from where the iterations left it, but the
@@ -217,13 +217,15 @@ constexpr std::size_t free_block = 32; // the vertices free_directions takes at 
 // change the plane its vertices move in. (The power was measured on the public pairs: 64 lets
 // vertices on the sharp sphere's weak creases slide, 256 unfolds too little; doc/reference.md.)
 //
-// free_directions computes P for the `count` (at most free_block) vertices from `m` into `out`,
-// the vertices side by side in each operation so that the squarings vectorise.
+// free_directions computes P for the `count` (at most `block`) vertices from `m` into `out`, the
+// vertices side by side in each operation so that the squarings vectorise (block 1: one vertex,
+// the same bits).
+template <std::size_t block = free_block>
 inline void free_directions(const std::array<double, 7>* m, std::size_t count,
                             std::array<double, 6>* out)
 {
-  alignas(64) double p[6][free_block], a[6][free_block];
-  for(std::size_t i = 0; i < free_block; ++i)
+  alignas(64) double p[6][block], a[6][block];
+  for(std::size_t i = 0; i < block; ++i)
   {
     const std::array<double, 7>& q = m[i < count ? i : 0];
     p[0][i] = 1 - q[0]; p[1][i] = -q[1]; p[2][i] = -q[2];
@@ -232,7 +234,7 @@ inline void free_directions(const std::array<double, 7>* m, std::size_t count,
   for(int k = 0; k < 7; ++k) // square 7 times: the 128th power
   {
     std::memcpy(a, p, sizeof a);
-    for(std::size_t i = 0; i < free_block; ++i)
+    for(std::size_t i = 0; i < block; ++i)
     {
       p[0][i] = a[0][i] * a[0][i] + a[1][i] * a[1][i] + a[2][i] * a[2][i];
       p[1][i] = a[0][i] * a[1][i] + a[1][i] * a[3][i] + a[2][i] * a[4][i];
@@ -304,7 +306,8 @@ constexpr unsigned tangential_every = 2; // the iterations it is taken in: every
 // faces the same test clears one by one (from the squared heights in `records`).
 constexpr double tangential_margin = 0.5;
 
-// What the tangential term's iterations gather per face besides g_j (see update_vertices):
+// What the tangential term's iterations gather per face besides g_j (see update_vertices; with
+// the default bound of 0, made from the positions for the faces of a vertex that takes the step):
 // c_j - o, and for each corner the square of its height over the opposite edge along the target
 // normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal). The
 // gathers bound these iterations; both arrays are prefetched. (Measured on nefertiti-100k: g_j
@@ -330,11 +333,37 @@ inline float squared_height(double f0, const Vec3& e)
   return h >= double(std::numeric_limits<float>::max()) ? std::numeric_limits<float>::max() : 0.0f;
 }
 
+// Face f's record at the positions x (o: the origin of the centroids).
+inline Tangential_face tangential_record(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                                         const std::vector<Vec3>& x, const Vec3& o, std::size_t f)
+{
+  const auto& t = m.faces[f];
+  // the edges opposite the corners 2, 0 and 1
+  const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
+  const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
+  Tangential_face r;
+  r.c = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
+  if(f0 > 0)
+    r.height = {squared_height(f0, e1), squared_height(f0, e2), squared_height(f0, e0)};
+  else
+    r.height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
+  return r;
+}
+
+// Whether face f is folded against its target at the positions x: its record's heights are +inf.
+inline bool folded_against_target(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                                  const std::vector<Vec3>& x, std::size_t f)
+{
+  const auto& t = m.faces[f];
+  return !(-dot(normals[f], cross(x[t[1]] - x[t[0]], x[t[0]] - x[t[2]])) > 0);
+}
+
+// records(f): face f's record (a Tangential_face).
+template <typename Records>
 inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& normals,
                                   const std::vector<Vec3>& x,
-                                  const std::vector<unsigned char>& corner,
-                                  const std::vector<Tangential_face>& records, Index v,
-                                  const Vec3& dt)
+                                  const std::vector<unsigned char>& corner, const Records& records,
+                                  Index v, const Vec3& dt)
 {
   const double dt2 = squared_length(dt);
   double t = 1.0;
@@ -343,7 +372,7 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
     const Index f = m.vertex_faces.items[k];
     const int i = corner[k];
     // the caller's height test, for this face alone
-    if(dt2 <= tangential_margin * tangential_margin * double(records[f].height[i]))
+    if(dt2 <= tangential_margin * tangential_margin * double(records(f).height[i]))
       continue;
     const std::array<Index, 3>& tri = m.faces[f];
     const Vec3 a = x[tri[(i + 1) % 3]] - x[v], b = x[tri[(i + 2) % 3]] - x[v];
@@ -439,6 +468,10 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   if(u.iterations == 0 || nv == 0)
     return true;
   const bool tangential = u.repair_fold_overs;
+  // the default bound on the tangential steps, 0: only the vertices of faces folded against their
+  // targets (and those that took steps before) take them, so the other vertices need neither the
+  // faces' records nor their free directions, and take the normal term alone
+  const bool unfold_only = tangential && u.tangential_bound == 0;
   const bool creases = !m.crease_line.empty(); // the caller's constrained edges
   const bool slide = creases && u.creases == Crease_motion::along;
   // with maximum_displacement, each step is projected back onto the ball around the input
@@ -458,7 +491,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   std::vector<std::array<double, 6>> free; // per vertex, with the tangential term: P_v
   resize_large(frame, nv);
   const std::vector<unsigned char>& corner = m.vertex_corners; // per entry of vertex_faces
-  if(tangential)
+  if(tangential && !unfold_only)
     resize_large(free, nv);
   for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
     for(std::size_t v = begin; v < end; ++v)
@@ -480,7 +513,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       }
       frame[v] = a;
     }
-    if(tangential)
+    if(tangential && !unfold_only)
     {
       for(std::size_t v = begin; v < end; v += free_block)
         free_directions(frame.data() + v, std::min(free_block, end - v), free.data() + v);
@@ -495,7 +528,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   // fresh memory (on the machine of the benchmark pages, a page touched for the first time costs
   // about 11 microseconds: 13 MB in 37 ms)
   std::vector<Vec3> g, step;
-  std::vector<Tangential_face> tf; // with the tangential term
+  std::vector<Tangential_face> tf; // with the tangential term, but unfold_only
+  std::vector<unsigned char> folded_face; // with unfold_only: per face, folded against its target
   // with a bound on the tangential steps: each vertex's sum of them in this call
   const bool tangential_bounded = tangential && u.tangential_bound >= 0 && u.tangential_bound < HUGE_VAL;
   std::vector<Vec3> own_drift;
@@ -514,8 +548,14 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
                                             : (m.crease_junction[v] ? Vec3{} : d);
   };
   resize_large(g, nf);
-  if(tangential)
+  if(tangential && !unfold_only)
     resize_large(tf, nf);
+  if(unfold_only)
+    resize_large(folded_face, nf);
+  // face f's record: from the face pass, or with unfold_only from the positions
+  auto record = [&](Index f) {
+    return unfold_only ? tangential_record(m, normals, x, o, f) : tf[f];
+  };
   if(u.prevent_inversions || tangential)
     resize_large(step, nv);
   // The normal term's step of vertex v from the sum s of g over its faces.
@@ -575,18 +615,10 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
         const auto& t = m.faces[f];
         const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
         g[f] = dot(normals[f], cf) * normals[f];
-        if(tangential_now)
-        {
-          // the edges opposite the corners 2, 0 and 1
-          const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
-          const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
-          Tangential_face& r = tf[f];
-          r.c = cf;
-          if(f0 > 0)
-            r.height = {squared_height(f0, e1), squared_height(f0, e2), squared_height(f0, e0)};
-          else
-            r.height = {HUGE_VALF, HUGE_VALF, HUGE_VALF};
-        }
+        if(tangential_now && unfold_only)
+          folded_face[f] = folded_against_target(m, normals, x, f);
+        else if(tangential_now)
+          tf[f] = tangential_record(m, normals, x, o, f);
       }
     });
     if(!tangential_now)
@@ -604,17 +636,38 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             Vec3 s, sc;
             double lowest = HUGE_VAL; // the least squared height of the faces around v
             float highest = 0; // the greatest: +inf where a face is folded against its target
-            for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
+            const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
+            if(unfold_only)
             {
-              if(k + prefetch_ahead < incidences)
+              bool any = false;
+              for(Index k = b; k < e; ++k)
+              {
+                const Index f = m.vertex_faces.items[k];
+                s += g[f];
+                any = any || folded_face[f];
+              }
+              const Vec3& sum = drift[v];
+              if(!any && sum.x == 0 && sum.y == 0 && sum.z == 0) // the normal term alone
+              {
+                d = normal_step(v, s);
+                if(slide)
+                  d = along_crease(v, d);
+                step[v] = u.prevent_inversions ? d : moved(v, d);
+                continue;
+              }
+            }
+            for(Index k = b; k < e; ++k)
+            {
+              const Index f = m.vertex_faces.items[k];
+              if(!unfold_only && k + prefetch_ahead < incidences)
               {
                 const Index ahead = m.vertex_faces.items[k + prefetch_ahead];
                 prefetch(&g[ahead]);
                 prefetch(&tf[ahead]);
               }
-              const Index f = m.vertex_faces.items[k];
-              const Tangential_face& r = tf[f];
-              s += g[f];
+              const Tangential_face r = record(f);
+              if(!unfold_only)
+                s += g[f];
               sc += r.c;
               const float h = r.height[corner[k]];
               lowest = std::min(lowest, double(h));
@@ -640,13 +693,21 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
                 const Index f = m.vertex_faces.items[k];
                 if(!gaps.face[f])
                 {
-                  sc += tf[f].c;
+                  sc += record(f).c;
                   ++kept;
                 }
               }
               share = kept > 0 ? 1.0 / double(kept) : 0.0;
             }
-            const std::array<double, 6>& q = free[v];
+            std::array<double, 6> q;
+            if(unfold_only)
+            {
+              free_directions<1>(&frame[v], 1, &q);
+              if(u.in_plane && (*u.in_plane)[v])
+                q = plane_directions(m, normals, v, q);
+            }
+            else
+              q = free[v];
             // to the mean of the centroids (none for a vertex of gap faces only)
             const Vec3 l = share > 0 ? share * sc - (x[v] - o) : Vec3{};
             Vec3 dt = tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
@@ -660,7 +721,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
             // a step within the margin times the least height folds no face; a longer one is
             // cut to what tangential_fraction allows
             if(!(squared_length(dt) <= tangential_margin * tangential_margin * lowest))
-              dt = tangential_fraction(m, normals, x, corner, tf, Index(v), dt) * dt;
+              dt = tangential_fraction(m, normals, x, corner, record, Index(v), dt) * dt;
             if(tangential_bounded)
               drift[v] += dt;
             d += dt;
