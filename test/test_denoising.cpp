@@ -2307,7 +2307,7 @@ TEST_CASE(adaptive_sigma_c_on_a_refined_cylinder)
 // a vertex with a face folded against its target, whatever the noise level, which bounds the fold
 // sweep (1.5 mean edge lengths per unit). On the flat annulus of uneven_cap, whose faces grow
 // 20-fold outwards, jittered, with targets along its normal (so that only the tangential term
-// moves anything), no vertex moves, where without the bound they move by a tenth of a mean edge
+// moves anything), no vertex moves, where without the bound they move by a fifth of a mean edge
 // length or more; a vertex pushed through its ring is unfolded all the same. A clean jittered
 // plane keeps every vertex where it is.
 TEST_CASE(the_repair_bounds_the_tangential_steps)
@@ -2362,7 +2362,7 @@ TEST_CASE(the_repair_bounds_the_tangential_steps)
             << " without the bound (" << farthest(free) / mel << " mean edge lengths)" << std::endl;
   CHECK(farthest(bounded) == 0);
   CHECK(farthest(low) == 0);
-  CHECK(farthest(free) > 0.1 * mel);
+  CHECK(farthest(free) > 0.2 * mel);
   for(const MDI::Vec3& p : free)
     CHECK(p.z == 0);
   // the public call measures the noise level (0 here: the annulus is flat), as the internal one

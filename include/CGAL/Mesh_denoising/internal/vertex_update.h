@@ -333,6 +333,13 @@ inline float squared_height(double f0, const Vec3& e)
   return h >= double(std::numeric_limits<float>::max()) ? std::numeric_limits<float>::max() : 0.0f;
 }
 
+// n . 2A of a face with the target normal n and the edges e0 = x1 - x0 and e2 = x0 - x2: twice
+// its area along n, not positive where the face is folded against n.
+inline double area_along(const Vec3& n, const Vec3& e0, const Vec3& e2)
+{
+  return -dot(n, cross(e0, e2));
+}
+
 // Face f's record at the positions x (o: the origin of the centroids).
 inline Tangential_face tangential_record(const Flat_mesh& m, const std::vector<Vec3>& normals,
                                          const std::vector<Vec3>& x, const Vec3& o, std::size_t f)
@@ -340,7 +347,7 @@ inline Tangential_face tangential_record(const Flat_mesh& m, const std::vector<V
   const auto& t = m.faces[f];
   // the edges opposite the corners 2, 0 and 1
   const Vec3 e0 = x[t[1]] - x[t[0]], e1 = x[t[2]] - x[t[1]], e2 = x[t[0]] - x[t[2]];
-  const double f0 = -dot(normals[f], cross(e0, e2)); // n . 2A
+  const double f0 = area_along(normals[f], e0, e2);
   Tangential_face r;
   r.c = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
   if(f0 > 0)
@@ -355,7 +362,7 @@ inline bool folded_against_target(const Flat_mesh& m, const std::vector<Vec3>& n
                                   const std::vector<Vec3>& x, std::size_t f)
 {
   const auto& t = m.faces[f];
-  return !(-dot(normals[f], cross(x[t[1]] - x[t[0]], x[t[0]] - x[t[2]])) > 0);
+  return !(area_along(normals[f], x[t[1]] - x[t[0]], x[t[0]] - x[t[2]]) > 0);
 }
 
 // records(f): face f's record (a Tangential_face).
@@ -1138,7 +1145,9 @@ inline bool update_vertices(const Flat_mesh& m, const std::vector<Vec3>& normals
   // the repair's bounds (repair_bounds), from the input and its noise level
   if(u.repair_fold_overs && (u.tangential_bound < 0 || u.sweep_bound < 0))
   {
-    const double nu = u.noise_level >= 0 ? u.noise_level : estimate_noise(m, exec).level;
+    // only the sweep's bound needs the noise level (the tangential one is 0 whatever it is)
+    const double nu = u.sweep_bound >= 0 ? -1.0
+                      : u.noise_level >= 0 ? u.noise_level : estimate_noise(m, exec).level;
     const Repair_bounds b = repair_bounds(m, u.input ? *u.input : x, nu);
     if(u.tangential_bound < 0)
       v.tangential_bound = b.tangential;
