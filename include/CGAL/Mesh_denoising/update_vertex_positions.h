@@ -36,21 +36,18 @@ namespace Mesh_denoising {
   them. For the same reason the vertices of a face that bridges a gap (an edge longer than 3
   times the root mean square edge of the mesh, and 8 times the face's height over it) take the
   step only where a face around them is folded against its target normal, and then towards the
-  centroids of their other faces. And where the faces differ much in size by design (at least
-  half of the area in faces of more than 4 times the area of an equilateral triangle of the mean
-  edge length, as on a locally refined part), the tangential steps of a vertex sum to at most
-  0.1 mean edge lengths over the call, except at a vertex with a face folded against its target:
-  the step would even the faces out otherwise, sliding the vertices along the surface far beyond
-  the noise. On any mesh they sum to at most twice the noise level of `tm` as the call finds it
-  (`estimate_noise_level()`, in mean edge lengths), again except to unfold a face: the noise
-  moved the vertices about that far along the surface, and moving them farther would remesh it,
-  sliding them over its own facets and creases; a clean mesh stays where it is. After the
-  iterations, up to 3 sweeps give each face still folded the area-weighted mean of the target
-  normals across its edges and run 4 more iterations that move only the vertices around such
-  faces, each at most 1.5 times the noise level from where the iterations left it, unless it is
+  centroids of their other faces. Only the vertices of a face folded against its target normal
+  take the tangential step, and once their faces are unfolded their steps sum to no more than
+  they did then; every other vertex takes the update of Sun et al. alone. Elsewhere the step
+  would remesh the surface, sliding the vertices off the surface the target normals define, so
+  a mesh with nothing folded comes out as it would without the repair. After the iterations, up
+  to 3 sweeps give each face still folded the area-weighted mean of the target normals across
+  its edges and run 4 more iterations that move only the vertices around such faces, each at
+  most 1.5 times the noise level of `tm` as the call finds it (`estimate_noise_level()`, in mean
+  edge lengths) from where the iterations left it, unless it is
   a vertex of a face folded against two of the faces across its edges (a thin fin can read as
   folded against its one large neighbour, and stays). `denoise_mesh()` does the same, with the
-  sums over all its rounds.
+  steps' sums over all its rounds.
 
   \tparam TriangleMesh a model of `FaceListGraph`
   \tparam FaceNormalMap a model of `ReadablePropertyMap` from `face_descriptor` to a vector type
