@@ -303,11 +303,12 @@ constexpr unsigned tangential_every = 2; // the iterations it is taken in: every
 // needs no cut. update_vertices checks that first, from heights measured per face (in single
 // precision, well inside the margin), which spares about nine vertices in ten the loop here
 // and its gathers (measured on nefertiti-100k: 10% take it, 1% are cut); the loop skips the
-// faces the same test clears one by one (from the squared heights in `records`).
+// faces the same test clears one by one (from the squared heights in the faces' records).
 constexpr double tangential_margin = 0.5;
 
 // What the tangential term's iterations gather per face besides g_j (see update_vertices; with
-// the default bound of 0, made from the positions for the faces of a vertex that takes the step):
+// the default bound of 0, a vertex that takes the step makes what it needs of its faces' records
+// from the positions, corner_record):
 // c_j - o, and for each corner the square of its height over the opposite edge along the target
 // normal, n . 2A / |opposite edge| (+inf for a face folded against its target normal). The
 // gathers bound these iterations; both arrays are prefetched. (Measured on nefertiti-100k: g_j
@@ -357,19 +358,32 @@ inline Tangential_face tangential_record(const Flat_mesh& m, const std::vector<V
   return r;
 }
 
-// Whether face f is folded against its target at the positions x: its record's heights are +inf.
-inline bool folded_against_target(const Flat_mesh& m, const std::vector<Vec3>& normals,
-                                  const std::vector<Vec3>& x, std::size_t f)
+// Face f's record for its corner i alone, at the positions x: c_j - o, and the squared height
+// of that corner (the same bits as tangential_record's), for a vertex that makes its faces'
+// records itself.
+struct Corner_record
+{
+  Vec3 c;
+  float height;
+};
+
+inline Corner_record corner_record(const Flat_mesh& m, const std::vector<Vec3>& normals,
+                                   const std::vector<Vec3>& x, const Vec3& o, std::size_t f, int i)
 {
   const auto& t = m.faces[f];
-  return !(area_along(normals[f], x[t[1]] - x[t[0]], x[t[0]] - x[t[2]]) > 0);
+  const Vec3 &x0 = x[t[0]], &x1 = x[t[1]], &x2 = x[t[2]];
+  const double f0 = area_along(normals[f], x1 - x0, x0 - x2);
+  Corner_record r;
+  r.c = one_third * (x0 + x1 + x2) - o;
+  r.height = f0 > 0 ? squared_height(f0, x[t[(i + 2) % 3]] - x[t[(i + 1) % 3]]) : HUGE_VALF;
+  return r;
 }
 
-// records(f): face f's record (a Tangential_face).
-template <typename Records>
+// height(f, i): the squared height of corner i of face f, as in its record.
+template <typename Height>
 inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& normals,
                                   const std::vector<Vec3>& x,
-                                  const std::vector<unsigned char>& corner, const Records& records,
+                                  const std::vector<unsigned char>& corner, const Height& height,
                                   Index v, const Vec3& dt)
 {
   const double dt2 = squared_length(dt);
@@ -379,7 +393,7 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
     const Index f = m.vertex_faces.items[k];
     const int i = corner[k];
     // the caller's height test, for this face alone
-    if(dt2 <= tangential_margin * tangential_margin * double(records(f).height[i]))
+    if(dt2 <= tangential_margin * tangential_margin * double(height(f, i)))
       continue;
     const std::array<Index, 3>& tri = m.faces[f];
     const Vec3 a = x[tri[(i + 1) % 3]] - x[v], b = x[tri[(i + 2) % 3]] - x[v];
@@ -557,12 +571,25 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   resize_large(g, nf);
   if(tangential && !unfold_only)
     resize_large(tf, nf);
+  // with unfold_only: per vertex, whether its tangential steps so far sum to a vector that is
+  // not zero, and whether it takes the tangential step in this iteration
+  std::vector<unsigned char> drifted, active;
   if(unfold_only)
+  {
     resize_large(folded_face, nf);
-  // face f's record: from the face pass, or with unfold_only from the positions
-  auto record = [&](Index f) {
-    return unfold_only ? tangential_record(m, normals, x, o, f) : tf[f];
+    resize_large(active, nv);
+    resize_large(drifted, nv);
+    for(std::size_t v = 0; v < nv; ++v)
+      drifted[v] = !(drift[v].x == 0 && drift[v].y == 0 && drift[v].z == 0);
+  }
+  // face f's centroid (less o) and the squared height of its corner i: from the face pass, or
+  // with unfold_only from the positions
+  auto record = [&](Index f, int i) {
+    if(unfold_only)
+      return corner_record(m, normals, x, o, f, i);
+    return Corner_record{tf[f].c, tf[f].height[i]};
   };
+  auto height = [&](Index f, int i) { return record(f, i).height; };
   if(u.prevent_inversions || tangential)
     resize_large(step, nv);
   // The normal term's step of vertex v from the sum s of g over its faces.
@@ -606,6 +633,146 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       }
     });
   };
+  // With unfold_only, the face pass of an iteration with the tangential term: g and the faces
+  // folded against their targets (in a loop of its own, through plain pointers: a store of a
+  // flag through the vectors makes the compiler read their addresses again for every face).
+  auto g_and_folds = [&]() {
+    for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+      const std::array<Index, 3>* faces = m.faces.data();
+      const Vec3* xs = x.data();
+      const Vec3* ns = normals.data();
+      Vec3* gs = g.data();
+      unsigned char* folds = folded_face.data();
+      for(std::size_t f = begin; f < end; ++f)
+      {
+        const std::array<Index, 3>& t = faces[f];
+        const Vec3 &x0 = xs[t[0]], &x1 = xs[t[1]], &x2 = xs[t[2]], &n = ns[f];
+        const Vec3 cf = one_third * (x0 + x1 + x2) - o;
+        gs[f] = dot(n, cf) * n;
+        folds[f] = !(area_along(n, x1 - x0, x0 - x2) > 0);
+      }
+    });
+  };
+  // With unfold_only, the first loop of the vertex pass of an iteration with the tangential
+  // term over the vertices [begin, end): those with no face folded against its target and no
+  // tangential steps so far take the normal term's step alone; the others are marked `active`
+  // and their `step` is the sum of g over their faces, for tangential_vertex.
+  auto normal_or_sum = [&](std::size_t begin, std::size_t end) {
+    const Index* offsets = m.vertex_faces.offsets.data();
+    const Index* items = m.vertex_faces.items.data();
+    const Vec3* gs = g.data();
+    const unsigned char* folds = folded_face.data();
+    for(std::size_t v = begin; v < end; ++v)
+    {
+      Vec3 d;
+      unsigned char any = 0;
+      if(frame[v][6] != 0)
+      {
+        Vec3 s;
+        any = drifted[v];
+        for(Index k = offsets[v], e = offsets[v + 1]; k < e; ++k)
+        {
+          const Index f = items[k];
+          s += gs[f];
+          any |= folds[f];
+        }
+        if(any)
+          step[v] = s;
+        else
+        {
+          d = normal_step(v, s);
+          if(slide)
+            d = along_crease(v, d);
+        }
+      }
+      active[v] = any;
+      if(!any)
+        step[v] = u.prevent_inversions ? d : moved(v, d);
+    }
+  };
+  // Vertex v's new position (or its step, where the steps are to be limited first) in an
+  // iteration with the tangential term; with unfold_only, for an active vertex (normal_or_sum).
+  auto tangential_vertex = [&](std::size_t v) {
+    Vec3 d;
+    if(frame[v][6] != 0)
+    {
+      Vec3 s = unfold_only ? step[v] : Vec3{}, sc;
+      double lowest = HUGE_VAL; // the least squared height of the faces around v
+      float highest = 0; // the greatest: +inf where a face is folded against its target
+      for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
+      {
+        const Index f = m.vertex_faces.items[k];
+        if(!unfold_only)
+        {
+          if(k + prefetch_ahead < incidences)
+          {
+            const Index ahead = m.vertex_faces.items[k + prefetch_ahead];
+            prefetch(&g[ahead]);
+            prefetch(&tf[ahead]);
+          }
+          s += g[f];
+        }
+        const Corner_record r = record(f, corner[k]);
+        sc += r.c;
+        lowest = std::min(lowest, double(r.height));
+        highest = std::max(highest, r.height);
+      }
+      const bool folded = highest == HUGE_VALF;
+      d = normal_step(v, s);
+      if(slide)
+        d = along_crease(v, d);
+      double share = frame[v][6]; // 1 / the number of centroids in sc
+      if(!gaps.vertex.empty() && gaps.vertex[v])
+      {
+        if(!folded)
+          return u.prevent_inversions ? d : moved(v, d);
+        // the centroids of v's faces that do not bridge a gap
+        sc = Vec3{};
+        unsigned kept = 0;
+        for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
+        {
+          const Index f = m.vertex_faces.items[k];
+          if(!gaps.face[f])
+          {
+            sc += record(f, corner[k]).c;
+            ++kept;
+          }
+        }
+        share = kept > 0 ? 1.0 / double(kept) : 0.0;
+      }
+      std::array<double, 6> q;
+      if(unfold_only)
+      {
+        free_directions<1>(&frame[v], 1, &q);
+        if(u.in_plane && (*u.in_plane)[v])
+          q = plane_directions(m, normals, v, q);
+      }
+      else
+        q = free[v];
+      // to the mean of the centroids (none for a vertex of gap faces only)
+      const Vec3 l = share > 0 ? share * sc - (x[v] - o) : Vec3{};
+      Vec3 dt = tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
+                                       q[1] * l.x + q[3] * l.y + q[4] * l.z,
+                                       q[2] * l.x + q[4] * l.y + q[5] * l.z};
+      if(creases) // along the crease line only, whatever the crease motion
+        dt = along_crease(v, dt);
+      // within the bound on the steps' sum, but where v unfolds a face (drift_fraction)
+      if(tangential_bounded && !folded)
+        dt = drift_fraction(drift[v], dt, u.tangential_bound) * dt;
+      // a step within the margin times the least height folds no face; a longer one is cut to
+      // what tangential_fraction allows
+      if(!(squared_length(dt) <= tangential_margin * tangential_margin * lowest))
+        dt = tangential_fraction(m, normals, x, corner, height, Index(v), dt) * dt;
+      if(tangential_bounded)
+      {
+        drift[v] += dt;
+        if(unfold_only)
+          drifted[v] = !(drift[v].x == 0 && drift[v].y == 0 && drift[v].z == 0);
+      }
+      d += dt;
+    }
+    return u.prevent_inversions ? d : moved(v, d);
+  };
   for(unsigned it = 0; it < u.iterations; ++it)
   {
     const bool tangential_now =
@@ -616,125 +783,34 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
           if(m.crease_line[v][0] != no_vertex)
             tangent[v] = crease_tangent(m, x, v);
       });
-    for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t f = begin; f < end; ++f)
-      {
-        const auto& t = m.faces[f];
-        const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
-        g[f] = dot(normals[f], cf) * normals[f];
-        if(tangential_now && unfold_only)
-          folded_face[f] = folded_against_target(m, normals, x, f);
-        else if(tangential_now)
-          tf[f] = tangential_record(m, normals, x, o, f);
-      }
-    });
+    if(tangential_now && unfold_only)
+      g_and_folds();
+    else
+      for_blocks(exec, nf, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t f = begin; f < end; ++f)
+        {
+          const auto& t = m.faces[f];
+          const Vec3 cf = one_third * (x[t[0]] + x[t[1]] + x[t[2]]) - o;
+          g[f] = dot(normals[f], cf) * normals[f];
+          if(tangential_now)
+            tf[f] = tangential_record(m, normals, x, o, f);
+        }
+      });
     if(!tangential_now)
       normal_pass();
     else
       // The tangential term reads the positions of the ring (tangential_fraction), so the new
       // positions go to `step` (the steps themselves where they are to be limited first), which
-      // then trades places with x.
+      // then trades places with x. With unfold_only, a first loop over the block gives the
+      // vertices that take the normal term alone their step, and the others (`active`) the sum
+      // of g over their faces; the second takes those alone (measured on nefertiti-100k: 7% of
+      // the vertices, at about 170 ns each, as long as the normal term's step of all of them).
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
+        if(unfold_only)
+          normal_or_sum(begin, end);
         for(std::size_t v = begin; v < end; ++v)
-        {
-          Vec3 d;
-          if(frame[v][6] != 0)
-          {
-            Vec3 s, sc;
-            double lowest = HUGE_VAL; // the least squared height of the faces around v
-            float highest = 0; // the greatest: +inf where a face is folded against its target
-            const Index b = m.vertex_faces.begin(v), e = m.vertex_faces.end(v);
-            if(unfold_only)
-            {
-              bool any = false;
-              for(Index k = b; k < e; ++k)
-              {
-                const Index f = m.vertex_faces.items[k];
-                s += g[f];
-                any = any || folded_face[f];
-              }
-              const Vec3& sum = drift[v];
-              if(!any && sum.x == 0 && sum.y == 0 && sum.z == 0) // the normal term alone
-              {
-                d = normal_step(v, s);
-                if(slide)
-                  d = along_crease(v, d);
-                step[v] = u.prevent_inversions ? d : moved(v, d);
-                continue;
-              }
-            }
-            for(Index k = b; k < e; ++k)
-            {
-              const Index f = m.vertex_faces.items[k];
-              if(!unfold_only && k + prefetch_ahead < incidences)
-              {
-                const Index ahead = m.vertex_faces.items[k + prefetch_ahead];
-                prefetch(&g[ahead]);
-                prefetch(&tf[ahead]);
-              }
-              const Tangential_face r = record(f);
-              if(!unfold_only)
-                s += g[f];
-              sc += r.c;
-              const float h = r.height[corner[k]];
-              lowest = std::min(lowest, double(h));
-              highest = std::max(highest, h);
-            }
-            const bool folded = highest == HUGE_VALF;
-            d = normal_step(v, s);
-            if(slide)
-              d = along_crease(v, d);
-            double share = frame[v][6]; // 1 / the number of centroids in sc
-            if(!gaps.vertex.empty() && gaps.vertex[v])
-            {
-              if(!folded)
-              {
-                step[v] = u.prevent_inversions ? d : moved(v, d);
-                continue;
-              }
-              // the centroids of v's faces that do not bridge a gap
-              sc = Vec3{};
-              unsigned kept = 0;
-              for(Index k = m.vertex_faces.begin(v), e = m.vertex_faces.end(v); k < e; ++k)
-              {
-                const Index f = m.vertex_faces.items[k];
-                if(!gaps.face[f])
-                {
-                  sc += record(f).c;
-                  ++kept;
-                }
-              }
-              share = kept > 0 ? 1.0 / double(kept) : 0.0;
-            }
-            std::array<double, 6> q;
-            if(unfold_only)
-            {
-              free_directions<1>(&frame[v], 1, &q);
-              if(u.in_plane && (*u.in_plane)[v])
-                q = plane_directions(m, normals, v, q);
-            }
-            else
-              q = free[v];
-            // to the mean of the centroids (none for a vertex of gap faces only)
-            const Vec3 l = share > 0 ? share * sc - (x[v] - o) : Vec3{};
-            Vec3 dt = tangential_step * Vec3{q[0] * l.x + q[1] * l.y + q[2] * l.z,
-                                             q[1] * l.x + q[3] * l.y + q[4] * l.z,
-                                             q[2] * l.x + q[4] * l.y + q[5] * l.z};
-            if(creases) // along the crease line only, whatever the crease motion
-              dt = along_crease(v, dt);
-            // within the bound on the steps' sum, but where v unfolds a face (drift_fraction)
-            if(tangential_bounded && !folded)
-              dt = drift_fraction(drift[v], dt, u.tangential_bound) * dt;
-            // a step within the margin times the least height folds no face; a longer one is
-            // cut to what tangential_fraction allows
-            if(!(squared_length(dt) <= tangential_margin * tangential_margin * lowest))
-              dt = tangential_fraction(m, normals, x, corner, record, Index(v), dt) * dt;
-            if(tangential_bounded)
-              drift[v] += dt;
-            d += dt;
-          }
-          step[v] = u.prevent_inversions ? d : moved(v, d);
-        }
+          if(!unfold_only || active[v])
+            step[v] = tangential_vertex(v);
       });
     if(tangential_now && !u.prevent_inversions)
       x.swap(step);
