@@ -41,6 +41,10 @@ struct Flat_mesh
   Csr vertex_faces;             // vertex -> incident faces, in increasing face index
   std::vector<unsigned char> vertex_corners; // per entry of vertex_faces: the vertex's corner
                                              // (0, 1 or 2) in that face
+  // Per face, the face across the edge of its k-th halfedge (from corner k - 1 to corner k), or
+  // no_face on a border: from the halfedges where the mesh was read from a halfedge graph
+  // (make_flat_mesh), empty otherwise (faces_across_edges then finds them in the vertex fans).
+  std::vector<std::array<Index, 3>> across;
   std::vector<Index> vertex_at; // source vertex index -> flat index
   std::vector<Index> face_at;   // source face index -> flat index
   // The caller's constrained edges (edge_is_constrained_map, read_creases), empty without them.
@@ -61,6 +65,9 @@ struct Flat_mesh
   Index face(std::size_t source) const { return face_at[source]; }
 };
 
+constexpr Index no_vertex = ~Index(0);
+constexpr Index no_face = ~Index(0), many_faces = ~Index(1);
+
 // 21 bits of x spread to every third bit of the result.
 inline std::uint64_t spread_bits(std::uint64_t x)
 {
@@ -73,8 +80,9 @@ inline std::uint64_t spread_bits(std::uint64_t x)
   return x;
 }
 
-// Puts `m`, read in the source's order (with `border`, per face, alongside), in the spatial order
-// of Flat_mesh, and records where each source vertex and face went. The order depends on the
+// Puts `m`, read in the source's order (with `border`, per face, alongside, and m.across if it is
+// not empty), in the spatial order of Flat_mesh, and records where each source vertex and face
+// went. The order depends on the
 // positions and the source order only (ties go to the lower source index).
 inline void sort_spatially(Flat_mesh& m, std::vector<unsigned char>& border, const Execution& exec)
 {
@@ -135,6 +143,18 @@ inline void sort_spatially(Flat_mesh& m, std::vector<unsigned char>& border, con
     for(int c = 0; c < 3; ++c)
       faces[k][c] = m.vertex_at[m.faces[f][c]];
     bits[k] = border[f];
+  }
+  if(!m.across.empty())
+  {
+    std::vector<std::array<Index, 3>> across;
+    resize_large(across, nf);
+    for(std::size_t k = 0; k < nf; ++k)
+      for(int c = 0; c < 3; ++c)
+      {
+        const Index g = m.across[key[k].second][c];
+        across[k][c] = g == no_face ? no_face : m.face_at[g];
+      }
+    m.across.swap(across);
   }
   m.points.swap(points);
   m.is_fixed.swap(fixed);
@@ -211,6 +231,7 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
   resize_large(m.points, nv);
   m.is_fixed.assign(nv, 0);
   resize_large(m.faces, nf);
+  resize_large(m.across, nf);
   // per face: bit k set if the opposite of its k-th halfedge is a border halfedge
   std::vector<unsigned char> border(nf, 0);
   bool not_triangle = false;
@@ -232,8 +253,14 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
       if(k == 3)
         return false;
       m.faces[fi][k] = static_cast<Index>(get(vim, target(h, tm)));
-      if(CGAL::is_border(opposite(h, tm), tm))
+      const auto o = opposite(h, tm);
+      if(CGAL::is_border(o, tm))
+      {
         b |= static_cast<unsigned char>(1u << k);
+        m.across[fi][k] = no_face;
+      }
+      else
+        m.across[fi][k] = static_cast<Index>(get(fim, face(o, tm)));
       ++k;
     }
     border[fi] = b;
@@ -287,7 +314,6 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
   return m;
 }
 
-constexpr Index no_vertex = ~Index(0);
 
 // Reads the caller's constrained edges `ecm` (a readable edge property map of `tm`) into `m`,
 // made from `tm` by make_flat_mesh with the face index map `fim`: the crease bits of the faces,

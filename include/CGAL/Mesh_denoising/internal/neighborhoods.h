@@ -410,8 +410,6 @@ inline bool joined(const Flat_mesh& m, Index q, Index r)
   return false;
 }
 
-constexpr Index no_face = ~Index(0), many_faces = ~Index(1);
-
 // The face across the k-th edge of face f (its k-th halfedge's, from corner k - 1 to corner k):
 // no_face on a border, many_faces on an edge of three or more faces.
 inline Index face_across(const Flat_mesh& m, std::size_t f, int k)
@@ -458,9 +456,21 @@ inline std::array<Index, 3> faces_across_edges(const Flat_mesh& m, std::size_t f
   return found;
 }
 
+// The faces across the edges of face f as faces_across_edges gives them: read from the halfedges
+// where the mesh came from a halfedge graph (Flat_mesh::across), found in the vertex fans
+// otherwise. In a halfedge graph an edge has two faces at most, and two faces with two common
+// vertices share their edge unless the graph has two edges between those vertices, so the two
+// agree but there.
+inline std::array<Index, 3> across_edges(const Flat_mesh& m, std::size_t f)
+{
+  return m.across.empty() ? faces_across_edges(m, f) : m.across[f];
+}
+
 // Per face, face_across for each of its edges.
 inline std::vector<std::array<Index, 3>> faces_across(const Flat_mesh& m, const Execution& exec)
 {
+  if(!m.across.empty())
+    return m.across;
   std::vector<std::array<Index, 3>> across;
   resize_large(across, m.number_of_faces());
   for_blocks(exec, m.number_of_faces(), [&](std::size_t b, std::size_t e) {

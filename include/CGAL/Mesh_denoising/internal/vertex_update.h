@@ -124,10 +124,12 @@ inline Gap_faces gap_faces(const Flat_mesh& m, const std::vector<Vec3>& x)
   return gap;
 }
 
-// The repair's bounds. The tangential steps unfold: a vertex takes them only where a face around
-// it is folded against its target, and then within the length its steps so far sum to
-// (drift_fraction), so that once its faces are unfolded it stays where the unfolding left it.
-// Everywhere else the umbrella step would be remeshing, which moves the vertices off the surface
+// The repair's bounds. The tangential steps unfold: a vertex takes them only while a face around
+// it is folded against its target (drift_fraction), so that once its faces are unfolded it stays
+// where the unfolding left it. (Letting it move on within the length its steps took it, as an
+// earlier version did, changed the E_v of the 72 cases of the benchmark by 0.3% at most, their
+// geometric mean by under 0.01%, and left 0.4% fewer faces flipped and 3% more folded, at a
+// tenth of the vertex stage on nefertiti-100k; doc/results.md, "Fold-overs".) Everywhere else the umbrella step would be remeshing, which moves the vertices off the surface
 // the targets define: with the clean mesh's own normals as targets (benchmark/repair_effect
 // --true-normals), on sharp-sphere gaussian-0.1 the vertex update with the steps bounded by twice
 // the noise level instead came out at 1.079 times the E_v without the repair, and 1.193 times
@@ -406,9 +408,9 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
 }
 
 // The largest t in [0, 1] for which a vertex whose tangential steps so far sum to `drift` can
-// take t dt and keep the sum within `bound` (or within its length so far, where an unfolding took
-// it beyond): the larger root of |drift + t dt|^2 = limit^2, a convex quadratic that is not
-// positive at t = 0, so [0, root] is where the sum stays within. The caller takes the cut before
+// take t dt and keep the sum within `bound`; 0 where the sum is at the bound or beyond it (where
+// an unfolding took it). Otherwise the larger root of |drift + t dt|^2 = bound^2, a convex
+// quadratic that is negative at t = 0, so [0, root] is where the sum stays within. The caller takes the cut before
 // the fold cut (tangential_fraction): both scale dt, each to the largest fraction its bound
 // allows, so the order gives the same step, and a step cut here first is short enough to skip
 // the fold cut's loop more often (on nefertiti-100k 41% of the vertices are at their bound in
@@ -416,10 +418,12 @@ inline double tangential_fraction(const Flat_mesh& m, const std::vector<Vec3>& n
 inline double drift_fraction(const Vec3& drift, const Vec3& dt, double bound)
 {
   const double d2 = squared_length(drift);
-  const double limit2 = std::max(bound * bound, d2);
+  const double limit2 = bound * bound;
+  if(!(d2 < limit2))
+    return 0.0;
   if(!(squared_length(drift + dt) > limit2))
     return 1.0;
-  // a t^2 + 2 b t + c with c = d2 - limit2 <= 0, in the form of the root that does not cancel;
+  // a t^2 + 2 b t + c with c = d2 - limit2 < 0, in the form of the root that does not cancel;
   // where the products of four lengths could leave the double range (lengths beyond 1e75 or
   // below 1e-75), in units of the longer of drift and dt
   double a = squared_length(dt), b = dot(drift, dt), c = d2 - limit2;
@@ -469,7 +473,7 @@ constexpr Index prefetch_ahead = 32; // incidences ahead (measured on nefertiti-
 // a junction, whatever the crease motion. The step is cut where it would fold a face
 // (tangential_fraction), and its sum is bounded by u.tangential_bound but where the vertex has a
 // face folded against its target (drift_fraction). The bound is 0 by default (repair_bounds): only
-// the vertices of folded faces take the step, and keep within the length it took them.
+// the vertices of faces folded against their targets take the step.
 //
 // The step is evaluated as 1/|F(v)| sum_j g_j - M_v (x_v - o), with g_j = n_j (n_j . (c_j - o))
 // per face and M_v = 1/|F(v)| sum_j n_j n_j^T per vertex, measured once since the normals do
@@ -552,7 +556,9 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   std::vector<Tangential_face> tf; // with the tangential term, but unfold_only
   std::vector<unsigned char> folded_face; // with unfold_only: per face, folded against its target
   // with a bound on the tangential steps: each vertex's sum of them in this call
-  const bool tangential_bounded = tangential && u.tangential_bound >= 0 && u.tangential_bound < HUGE_VAL;
+  // (none with unfold_only: its vertices take only the steps that unfold)
+  const bool tangential_bounded =
+    tangential && !unfold_only && u.tangential_bound >= 0 && u.tangential_bound < HUGE_VAL;
   std::vector<Vec3> own_drift;
   const bool shared_drift = tangential_bounded && u.drift && u.drift->size() == nv;
   if(tangential_bounded && !shared_drift)
@@ -571,16 +577,12 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   resize_large(g, nf);
   if(tangential && !unfold_only)
     resize_large(tf, nf);
-  // with unfold_only: per vertex, whether its tangential steps so far sum to a vector that is
-  // not zero, and whether it takes the tangential step in this iteration
-  std::vector<unsigned char> drifted, active;
+  // with unfold_only: per vertex, whether it takes the tangential step in this iteration
+  std::vector<unsigned char> active;
   if(unfold_only)
   {
     resize_large(folded_face, nf);
     resize_large(active, nv);
-    resize_large(drifted, nv);
-    for(std::size_t v = 0; v < nv; ++v)
-      drifted[v] = !(drift[v].x == 0 && drift[v].y == 0 && drift[v].z == 0);
   }
   // face f's centroid (less o) and the squared height of its corner i: from the face pass, or
   // with unfold_only from the positions
@@ -654,8 +656,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
     });
   };
   // With unfold_only, the first loop of the vertex pass of an iteration with the tangential
-  // term over the vertices [begin, end): those with no face folded against its target and no
-  // tangential steps so far take the normal term's step alone; the others are marked `active`
+  // term over the vertices [begin, end): those with no face folded against its target take the
+  // normal term's step alone; the others are marked `active`
   // and their `step` is the sum of g over their faces, for tangential_vertex.
   auto normal_or_sum = [&](std::size_t begin, std::size_t end) {
     const Index* offsets = m.vertex_faces.offsets.data();
@@ -669,7 +671,6 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       if(frame[v][6] != 0)
       {
         Vec3 s;
-        any = drifted[v];
         for(Index k = offsets[v], e = offsets[v + 1]; k < e; ++k)
         {
           const Index f = items[k];
@@ -764,11 +765,7 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       if(!(squared_length(dt) <= tangential_margin * tangential_margin * lowest))
         dt = tangential_fraction(m, normals, x, corner, height, Index(v), dt) * dt;
       if(tangential_bounded)
-      {
         drift[v] += dt;
-        if(unfold_only)
-          drifted[v] = !(drift[v].x == 0 && drift[v].y == 0 && drift[v].z == 0);
-      }
       d += dt;
     }
     return u.prevent_inversions ? d : moved(v, d);
@@ -803,8 +800,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
       // positions go to `step` (the steps themselves where they are to be limited first), which
       // then trades places with x. With unfold_only, a first loop over the block gives the
       // vertices that take the normal term alone their step, and the others (`active`) the sum
-      // of g over their faces; the second takes those alone (measured on nefertiti-100k: 7% of
-      // the vertices, at about 170 ns each, as long as the normal term's step of all of them).
+      // of g over their faces; the second takes those alone (measured on nefertiti-100k: 1.5%
+      // of the vertices, at about 170 ns each).
       for_blocks(exec, nv, [&](std::size_t begin, std::size_t end) {
         if(unfold_only)
           normal_or_sum(begin, end);
@@ -856,7 +853,7 @@ constexpr int edge_order[3] = {1, 2, 0};
 inline bool folded_face(const Flat_mesh& m, const std::vector<Vec3>& area, std::size_t f)
 {
   Vec3 mean;
-  const std::array<Index, 3> across = faces_across_edges(m, f);
+  const std::array<Index, 3> across = across_edges(m, f);
   for(int k : edge_order)
   {
     const Index g = across[k];
@@ -874,7 +871,7 @@ inline bool folded_face(const Flat_mesh& m, const std::vector<Vec3>& area, std::
 inline bool folded_against_most(const Flat_mesh& m, const std::vector<Vec3>& area, std::size_t f)
 {
   int against = 0, across = 0;
-  const std::array<Index, 3> faces = faces_across_edges(m, f);
+  const std::array<Index, 3> faces = across_edges(m, f);
   for(int k : edge_order)
   {
     const Index g = faces[k];
@@ -1083,7 +1080,7 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
       if(!folded[f])
         continue;
       Vec3 mean; // the area-weighted mean target of the faces across its edges
-      const std::array<Index, 3> across = faces_across_edges(m, f);
+      const std::array<Index, 3> across = across_edges(m, f);
       for(int k : edge_order)
       {
         const Index g = across[k];
