@@ -1161,10 +1161,20 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
     }
     update_vertices_once(n.mesh, targets, v, y, Progress{}, Execution{}, &o);
     // The faces whose fold test the pass can change are those it moves and those across their
-    // edges; `check` holds them and the other faces around its vertices, whose test it does not
-    // change. Every folded face is among those it moves, so after a kept pass every folded face
-    // is in `check`.
-    const std::vector<Index> check = faces_around(m, n.vertex, seen);
+    // edges: `check`. Every folded face is among those it moves, and no other face's test
+    // changes, so after a kept pass every folded face is in `check`.
+    std::vector<Index> check = n.face;
+    for(Index f : check)
+      seen[f] = 1;
+    for(Index f : n.face)
+      for(Index g : across_edges(m, f))
+        if(g != no_face && g != many_faces && !seen[g])
+        {
+          seen[g] = 1;
+          check.push_back(g);
+        }
+    for(Index f : check)
+      seen[f] = 0;
     // kept only if it leaves fewer folded faces there than it found (on a scanner's slivers the
     // iterations can fold faces of their own)
     std::size_t before = 0;
