@@ -2391,9 +2391,9 @@ TEST_CASE(the_repair_bounds_the_tangential_steps)
             << " folded faces, " << MD::count_folded_faces(pushed) << " after the update" << std::endl;
   CHECK(MD::count_folded_faces(pushed) == 0);
 
-  // With the bound 0 (the default), only the vertices of faces folded against their targets, and
-  // those that took steps before, gather their faces' records, made from the positions; the
-  // others take the normal term alone. On the shipped fandisk (105 folded faces) with the plain
+  // With the bound 0 (the default), only the vertices of faces folded against their targets
+  // gather what they need of their faces' records, made from the positions; the others take the
+  // normal term alone. On the shipped fandisk (105 folded faces) with the plain
   // filter's normals, that gives what the general path gives with a bound too small to move a
   // vertex (1e-300), to rounding at that bound, and moves the vertices of folded faces.
   {

@@ -37,8 +37,8 @@ namespace Mesh_denoising {
   times the root mean square edge of the mesh, and 8 times the face's height over it) take the
   step only where a face around them is folded against its target normal, and then towards the
   centroids of their other faces. Only the vertices of a face folded against its target normal
-  take the tangential step, and once their faces are unfolded their steps sum to no more than
-  they did then; every other vertex takes the update of Sun et al. alone. Elsewhere the step
+  take the tangential step, and only while it is folded; every other vertex takes the update of
+  Sun et al. alone. Elsewhere the step
   would remesh the surface, sliding the vertices off the surface the target normals define, so
   a mesh with nothing folded comes out as it would without the repair. After the iterations, up
   to 3 sweeps give each face still folded the area-weighted mean of the target normals across

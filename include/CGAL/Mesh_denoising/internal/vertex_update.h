@@ -185,8 +185,9 @@ struct Vertex_update
   // bound on a vertex's move in the fold sweep (Repair_bounds; HUGE_VAL: none); negative:
   // update_vertices measures them at `input` (or at x where no input is given)
   double tangential_bound = -1, sweep_bound = -1;
-  // with a tangential bound: each vertex's tangential steps summed so far, kept from call to
-  // call (one entry per vertex); nullptr: from zero in each call of update_vertices_once
+  // with a tangential bound that is not 0: each vertex's tangential steps summed so far, kept
+  // from call to call (one entry per vertex); nullptr: from zero in each call of
+  // update_vertices_once
   std::vector<Vec3>* drift = nullptr;
   // no vertex v ends farther than (*anchor_bound)[v] from its position in `anchor` (the fold
   // sweep's bound; HUGE_VAL: none), as far as maximum_displacement allows, which comes first
@@ -494,8 +495,8 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
     return true;
   const bool tangential = u.repair_fold_overs;
   // the default bound on the tangential steps, 0: only the vertices of faces folded against their
-  // targets (and those that took steps before) take them, so the other vertices need neither the
-  // faces' records nor their free directions, and take the normal term alone
+  // targets take them, so the other vertices need neither the faces' records nor their free
+  // directions, and take the normal term alone
   const bool unfold_only = tangential && u.tangential_bound == 0;
   const bool creases = !m.crease_line.empty(); // the caller's constrained edges
   const bool slide = creases && u.creases == Crease_motion::along;
