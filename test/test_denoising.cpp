@@ -2329,6 +2329,26 @@ TEST_CASE(the_repair_bounds_the_tangential_steps)
     return MDI::read_problem(m, MDI::Settings(), params::default_values(), false).mesh;
   };
   const MDI::Flat_mesh fm = flat(grid);
+  // the faces across edges read from the halfedges (Flat_mesh::across, for the fold sweep) are
+  // those the vertex fans give, on this open annulus and on the shipped fandisk
+  {
+    std::size_t compared = 0, differ = 0, borders = 0;
+    for(const MDI::Flat_mesh& g : {fm, flat(load(shipped + "/fandisk_noisy.off"))})
+    {
+      CHECK(g.across.size() == g.number_of_faces());
+      for(std::size_t f = 0; f < g.number_of_faces() && f < g.across.size(); ++f)
+      {
+        const std::array<MDI::Index, 3> found = MDI::faces_across_edges(g, f);
+        ++compared;
+        differ += g.across[f] == found ? 0 : 1;
+        for(MDI::Index h : g.across[f])
+          borders += h == MDI::no_face ? 1 : 0;
+      }
+    }
+    std::cout << "  faces across edges: " << compared << " faces compared, " << differ
+              << " differ, " << borders << " border edges" << std::endl;
+    CHECK(compared > 10000 && differ == 0 && borders > 0);
+  }
   const double mel = MDI::mean_edge_length(fm, fm.points); // as the repair measures it
   CHECK(MDI::repair_bounds(fm, fm.points, 1.0).tangential == 0);
   CHECK(std::abs(MDI::repair_bounds(fm, fm.points, 1.0).sweep - 1.5 * mel) < 1e-9 * mel);

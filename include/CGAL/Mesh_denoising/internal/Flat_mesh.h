@@ -82,8 +82,8 @@ inline std::uint64_t spread_bits(std::uint64_t x)
 
 // Puts `m`, read in the source's order (with `border`, per face, alongside, and m.across if it is
 // not empty), in the spatial order of Flat_mesh, and records where each source vertex and face
-// went. The order depends on the
-// positions and the source order only (ties go to the lower source index).
+// went. The order depends on the positions and the source order only (ties go to the lower
+// source index).
 inline void sort_spatially(Flat_mesh& m, std::vector<unsigned char>& border, const Execution& exec)
 {
   const std::size_t nv = m.points.size(), nf = m.faces.size();
@@ -313,7 +313,6 @@ Flat_mesh make_flat_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndex
       m.is_fixed[v] = 1;
   return m;
 }
-
 
 // Reads the caller's constrained edges `ecm` (a readable edge property map of `tm`) into `m`,
 // made from `tm` by make_flat_mesh with the face index map `fim`: the crease bits of the faces,
