@@ -127,8 +127,8 @@ inline Gap_faces gap_faces(const Flat_mesh& m, const std::vector<Vec3>& x)
 // The repair's bounds. The tangential steps unfold: a vertex takes them only while a face around
 // it is folded against its target (drift_fraction), so that once its faces are unfolded it stays
 // where the unfolding left it. (Letting it move on within the length its steps took it, as an
-// earlier version did, changed the E_v of the 72 cases of the benchmark by 0.3% at most, their
-// geometric mean by under 0.01%, and left 0.4% fewer faces flipped and 3% more folded, at a
+// earlier version did, changed the E_v of the 72 cases of the benchmark by 0.34% at most, their
+// geometric mean by under 0.01%, and left 0.4% fewer faces flipped and 1.1% more folded, at a
 // tenth of the vertex stage on nefertiti-100k; doc/results.md, "Fold-overs".) Everywhere else the umbrella step would be remeshing, which moves the vertices off the surface
 // the targets define: with the clean mesh's own normals as targets (benchmark/repair_effect
 // --true-normals), on sharp-sphere gaussian-0.1 the vertex update with the steps bounded by twice
