@@ -54,18 +54,14 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
   }
   // the faces that bridge a gap (gap_faces), found once on the input for every round
   const Gap_faces gaps = s.repair_fold_overs ? gap_faces(p.mesh, p.mesh.points) : Gap_faces();
-  // and the repair's bounds (repair_bounds), from the input and its noise level, a tangential
-  // one that is not 0 on the steps summed over every round (`drift`; with the bound 0, the
-  // default, only the steps that unfold are taken, and nothing needs to be summed)
+  // and the repair's bounds (repair_bounds), from the input and its noise level (the tangential
+  // one is 0: only the steps that unfold are taken, so nothing is summed from round to round)
   Repair_bounds bounds;
-  std::vector<Vec3> drift;
   if(s.repair_fold_overs)
   {
     if(p.noise.level < 0)
       p.noise = estimate_noise(p.mesh, exec);
     bounds = repair_bounds(p.mesh, p.mesh.points, p.noise.level);
-    if(rounds > 1 && bounds.tangential > 0 && bounds.tangential < HUGE_VAL)
-      drift.assign(x.size(), Vec3{});
   }
   const double normal_share = local ? 0.5 : 0.0, round_share = progress.scale / double(rounds);
   for(unsigned r = 0; r < rounds; ++r)
@@ -127,8 +123,6 @@ bool denoise(Problem& p, const Settings& s, Solver& solver, std::vector<Vec3>& x
     update.gaps = &gaps;
     update.tangential_bound = bounds.tangential;
     update.sweep_bound = bounds.sweep;
-    if(!drift.empty())
-      update.drift = &drift;
     if(!update_vertices(p.mesh, normals, update, x, vertex_progress, exec, &origin))
       return false;
   }

@@ -180,15 +180,11 @@ struct Vertex_update
   // for the bounds (repair_bounds); negative: update_vertices measures it on m where it measures
   // the bounds
   double noise_level = -1;
-  // with repair_fold_overs: the bound on a vertex's tangential steps summed, over the calls that
-  // share `drift` (or over a call of update_vertices_once), but where it unfolds a face; and the
+  // with repair_fold_overs: the bound on a vertex's tangential steps summed over a call of
+  // update_vertices_once, but where it unfolds a face; and the
   // bound on a vertex's move in the fold sweep (Repair_bounds; HUGE_VAL: none); negative:
   // update_vertices measures them at `input` (or at x where no input is given)
   double tangential_bound = -1, sweep_bound = -1;
-  // with a tangential bound that is not 0: each vertex's tangential steps summed so far, kept
-  // from call to call (one entry per vertex); nullptr: from zero in each call of
-  // update_vertices_once
-  std::vector<Vec3>* drift = nullptr;
   // no vertex v ends farther than (*anchor_bound)[v] from its position in `anchor` (the fold
   // sweep's bound; HUGE_VAL: none), as far as maximum_displacement allows, which comes first
   const std::vector<Vec3>* anchor = nullptr;
@@ -560,11 +556,9 @@ inline bool update_vertices_once(const Flat_mesh& m, const std::vector<Vec3>& no
   // (none with unfold_only: its vertices take only the steps that unfold)
   const bool tangential_bounded =
     tangential && !unfold_only && u.tangential_bound >= 0 && u.tangential_bound < HUGE_VAL;
-  std::vector<Vec3> own_drift;
-  const bool shared_drift = tangential_bounded && u.drift && u.drift->size() == nv;
-  if(tangential_bounded && !shared_drift)
-    own_drift.assign(nv, Vec3{});
-  std::vector<Vec3>& drift = shared_drift ? *u.drift : own_drift;
+  std::vector<Vec3> drift;
+  if(tangential_bounded)
+    drift.assign(nv, Vec3{});
   const Index incidences = Index(m.vertex_faces.items.size()); // for the prefetches
   // with the caller's constrained edges: per vertex, the tangent of its crease line at the start
   // of each iteration that projects on it (zero for a vertex on no crease line)
@@ -1094,7 +1088,6 @@ inline void sweep_folds(const Flat_mesh& m, const std::vector<Vec3>& normals,
     Vertex_update v = u;
     v.iterations = sweep_iterations;
     v.tangential_bound = HUGE_VAL; // the sweep only unfolds, within its own bound
-    v.drift = nullptr;
     // with the bound: where the neighbourhood's vertices were before the sweep, and their bounds
     std::vector<Vec3> from;
     std::vector<double> within;
